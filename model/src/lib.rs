@@ -35,11 +35,8 @@
 extern crate self as model;
 
 pub mod analysis;
-pub mod cli;
 pub mod models;
-pub mod report;
 pub mod runtime;
-pub mod thesis;
 
 pub use model_macros::lagrangian;
 pub use runtime::{

@@ -78,9 +78,8 @@ fn per_call(c: &mut Criterion) {
     });
     {
         use model::models::HeadNeck6;
-        let a = model::thesis::case::Assumptions::default();
-        let props =
-            model::thesis::case::properties(model::thesis::data::HelmetCase::Side, &a).unwrap();
+        let a = thesis::case::Assumptions::default();
+        let props = thesis::case::properties(thesis::data::HelmetCase::Side, &a).unwrap();
         let p6 = props.head_neck6(13.5, &a);
         let q6 = SVector::<f64, 6>::from_column_slice(&[0.2, 0.1, -0.05, 0.4, -0.1, 0.1]);
         let qd6 = SVector::<f64, 6>::from_column_slice(&[0.3, -0.2, 0.1, 0.5, 0.1, -0.2]);

@@ -2,12 +2,12 @@
 //! docs/CASE_STUDY.md; this test regenerates the document and fails if the committed one
 //! differs (`HEADNECK_BLESS=1 cargo test -p headneck-tests --test case_study` rewrites it).
 
-use model::thesis::case::{properties, Assumptions};
-use model::thesis::data::{HelmetCase, TABLE7};
-use model::thesis::helmet_study::{helmet_dynamics, ModelKind};
-use model::thesis::oneeq::{formula_resonance_hz, imaginary_peak, inputs_for, run, Entry};
-use model::thesis::statics::{ear_canal_sensitivity, reading_error, table7, Reading};
-use model::thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_m_to_n_cm};
+use thesis::case::{properties, Assumptions};
+use thesis::data::{HelmetCase, TABLE7};
+use thesis::helmet_study::{helmet_dynamics, ModelKind};
+use thesis::oneeq::{formula_resonance_hz, imaginary_peak, inputs_for, run, Entry};
+use thesis::statics::{ear_canal_sensitivity, reading_error, table7, Reading};
+use thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_m_to_n_cm};
 
 fn render() -> String {
     let a = Assumptions::default();
@@ -250,7 +250,7 @@ fn render() -> String {
             s.push_str(&format!(
                 "\nONEEQ's output table, center 2.04 kg helmet, BTHETH = 150, entered {}:\n\n```text\n{}```\n",
                 match e { Entry::AsPrompted => "as prompted", Entry::Metres => "in metres" },
-                model::thesis::oneeq::format_table(&rows)
+                thesis::oneeq::format_table(&rows)
             ));
         }
     }

@@ -8,10 +8,10 @@ use headneck_tests::thesis_tables::{compare_equation, label};
 use headneck_tests::{build_model, HEAD_NECK4_SOURCE};
 use model::analysis::simulate::{simulate, BaseMotion, SimulationOptions};
 use model::models::{HeadNeck4Exact, HeadNeck6};
-use model::thesis::case::{properties, Assumptions};
-use model::thesis::data::HelmetCase;
 use model::Base;
 use nalgebra::SVector;
+use thesis::case::{properties, Assumptions};
+use thesis::data::HelmetCase;
 
 const SOURCE6: &str = include_str!("../../model/src/models/head_neck6.rs");
 

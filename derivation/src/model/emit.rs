@@ -385,6 +385,18 @@ pub fn emit(b: &mut Built) -> TokenStream {
             let d = format!(" Index of the coordinate `{cn}` in `q`, `q'` and `q''`.");
             quote!(#[doc = #d] pub const #id: usize = #i;)
         })
+        .chain(chan_names.iter().enumerate().map(|(i, cn)| {
+            let id = format_ident!("CHANNEL_{}", upper_snake(cn));
+            let d = format!(
+                " Index of the excitation channel `{cn}` in the base motion and in `B0`'s columns."
+            );
+            quote!(#[doc = #d] pub const #id: usize = #i;)
+        }))
+        .chain(out_names.iter().enumerate().map(|(i, on)| {
+            let id = format_ident!("OUTPUT_{}", upper_snake(&on.replace('.', "_")));
+            let d = format!(" Index of the output `{on}` in the outputs and their linearization.");
+            quote!(#[doc = #d] pub const #id: usize = #i;)
+        }))
         .collect();
     let ops_table: Vec<TokenStream> = [
         ("mass_matrix", mass.ops),

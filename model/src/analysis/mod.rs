@@ -9,5 +9,6 @@ pub mod modal;
 pub mod simulate;
 pub mod spectra;
 pub mod stability;
+pub mod statics;
 
 pub use error::AnalysisError;

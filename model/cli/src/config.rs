@@ -1,12 +1,12 @@
 //! The parameter file (TOML) of the `headneck` command: overrides of the assumptions, of
 //! Table 5's aviator and of Table 6's helmets, in the thesis's units. Every field is optional;
 //! unknown fields are errors (a typo must not be silently ignored). See
-//! `model/examples/parameters.toml` for a documented example.
+//! `model/cli/examples/parameters.toml` for a documented example.
 
 use serde::Deserialize;
 
-use crate::thesis::case::Assumptions;
-use crate::thesis::data::{Aviator, Helmet, HelmetCase, Segment, AVIATOR_50TH};
+use thesis::case::Assumptions;
+use thesis::data::{Aviator, Helmet, HelmetCase, Segment, AVIATOR_50TH};
 
 /// Overrides of one Table 5 segment.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -217,7 +217,7 @@ mod tests {
 
     #[test]
     fn the_shipped_example_parses() {
-        let text = include_str!("../../examples/parameters.toml");
+        let text = include_str!("../examples/parameters.toml");
         let i = parse(text).unwrap();
         assert_eq!(i.helmets.len(), 5);
     }

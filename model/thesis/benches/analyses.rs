@@ -6,10 +6,10 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use model::analysis::frf::{frequency_response, linear_grid};
 use model::analysis::modal::{damped_modes, damping_matrix, undamped_modes, Damping};
 use model::models::HeadNeck4;
-use model::thesis::case::{properties, Assumptions};
-use model::thesis::data::HelmetCase;
-use model::thesis::helmet_study::{beta_for_frequency, ModelKind};
 use std::hint::black_box;
+use thesis::case::{properties, Assumptions};
+use thesis::data::HelmetCase;
+use thesis::helmet_study::{beta_for_frequency, ModelKind};
 
 fn analyses(c: &mut Criterion) {
     let a = Assumptions::default();

@@ -10,17 +10,17 @@ use nalgebra::SVector;
 use super::config::Inputs;
 use super::table::{num, Table};
 use super::{case_properties, cases_table, statics_table, write, CliError};
-use crate::analysis::frf::{frequency_response, linear_grid};
-use crate::analysis::modal::{damping_matrix, Damping};
-use crate::analysis::simulate::{simulate, BaseMotion, Channel, Record, SimulationOptions};
-use crate::analysis::spectra::band_limited_noise;
-use crate::models::{HeadNeck4, ThetaH1};
-use crate::report::plot::{render_svg, Chart, Series, Style};
-use crate::thesis::data::{HelmetCase, TABLE7};
-use crate::thesis::helmet_study::{beta_for_frequency, stability_threshold, ModelKind};
-use crate::thesis::oneeq::{inputs_for, run as oneeq_run, Entry};
-use crate::thesis::units::n_m_to_n_cm;
-use crate::Model;
+use crate::plot::{render_svg, Chart, Series, Style};
+use model::analysis::frf::{frequency_response, linear_grid};
+use model::analysis::modal::{damping_matrix, Damping};
+use model::analysis::simulate::{simulate, BaseMotion, Channel, Record, SimulationOptions};
+use model::analysis::spectra::band_limited_noise;
+use model::models::{HeadNeck4, ThetaH1};
+use model::Model;
+use thesis::data::{HelmetCase, TABLE7};
+use thesis::helmet_study::{beta_for_frequency, stability_threshold, ModelKind};
+use thesis::oneeq::{inputs_for, run as oneeq_run, Entry};
+use thesis::units::n_m_to_n_cm;
 
 /// Modal damping used for the consistent frequency responses (the thesis's recommendation).
 pub const REPORT_DAMPING: f64 = 0.19;
@@ -363,7 +363,7 @@ pub fn write_report(out: &Path, inp: &Inputs, quiet: bool) -> Result<String, Cli
         ]);
         {
             let params6 = p.head_neck6(b6.beta, a);
-            let lin6 = crate::models::HeadNeck6::linearize(&params6, &q06);
+            let lin6 = model::models::HeadNeck6::linearize(&params6, &q06);
             let c6 = damping_matrix(
                 &lin6.m0,
                 &lin6.c0,
@@ -373,13 +373,13 @@ pub fn write_report(out: &Path, inp: &Inputs, quiet: bool) -> Result<String, Cli
                 },
             )
             .map_err(err)?;
-            let y = crate::models::HeadNeck6::CHANNELS
+            let y = model::models::HeadNeck6::CHANNELS
                 .iter()
                 .position(|n| *n == "y")
                 .unwrap_or(1);
             let frf6 = frequency_response(&lin6, &c6, &grid).map_err(err)?;
             let psi: Vec<f64> = frf6
-                .series(crate::models::HeadNeck6::Q_PSI_H, y)
+                .series(model::models::HeadNeck6::Q_PSI_H, y)
                 .iter()
                 .map(|v| v.norm())
                 .collect();
@@ -393,8 +393,8 @@ pub fn write_report(out: &Path, inp: &Inputs, quiet: bool) -> Result<String, Cli
                     Style::Dashed
                 },
             ));
-            let out6 = crate::models::HeadNeck6::linearize_outputs(&params6, &q06);
-            let hy = crate::models::HeadNeck6::OUTPUTS
+            let out6 = model::models::HeadNeck6::linearize_outputs(&params6, &q06);
+            let hy = model::models::HeadNeck6::OUTPUTS
                 .iter()
                 .position(|n| *n == "head.y")
                 .unwrap_or(1);
@@ -446,7 +446,7 @@ pub fn write_report(out: &Path, inp: &Inputs, quiet: bool) -> Result<String, Cli
     let params = p.head_neck4(beta, a);
     // HeadNeck4's springs have zero neutral angle: the run starts at rest in its static
     // equilibrium (Newton from the geometric posture), where the base motion is the only input.
-    let q0 = crate::thesis::statics::static_equilibrium::<HeadNeck4, 4, 3, 6>(
+    let q0 = model::analysis::statics::static_equilibrium::<HeadNeck4, 4, 3, 6>(
         &params,
         p.operating_point(),
     )

@@ -4,10 +4,10 @@
 
 use nalgebra::{Matrix3, SVector, Vector3};
 
-use super::combine::{PropertyError, RigidBody};
-use super::data::{Aviator, HelmetCase, AVIATOR_50TH};
-use super::units::{cm_to_m, kg_cm2_to_kg_m2, STANDARD_GRAVITY};
-use crate::models::{
+use crate::combine::{PropertyError, RigidBody};
+use crate::data::{Aviator, HelmetCase, AVIATOR_50TH};
+use crate::units::{cm_to_m, kg_cm2_to_kg_m2, STANDARD_GRAVITY};
+use model::models::{
     HeadNeck4ExactParameters, HeadNeck4Parameters, HeadNeck6Parameters, ThetaH1Parameters,
 };
 
@@ -119,7 +119,7 @@ pub fn properties_for(
 /// Properties for a given aviator and helmet data (Table 6 layout, e.g. from a parameter file).
 pub fn properties_with(
     av: &Aviator,
-    h: &super::data::Helmet,
+    h: &crate::data::Helmet,
     a: &Assumptions,
 ) -> Result<CaseProperties, PropertyError> {
     let case = h.case;
@@ -319,11 +319,11 @@ impl CaseProperties {
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::thesis::units::m_to_cm;
+    use crate::units::m_to_cm;
 
     #[test]
     fn degenerate_neck_geometry_is_a_typed_error() {
-        use crate::thesis::data::AVIATOR_50TH;
+        use crate::data::AVIATOR_50TH;
         let a = Assumptions::default();
         let h = HelmetCase::Center.helmet();
         let mut av = AVIATOR_50TH;

@@ -2,7 +2,10 @@
 //! thesis cases or a TOML parameter file, with readable tables on the terminal and CSV/JSON
 //! files on request. `src/bin/headneck.rs` only calls [`main_with_args`].
 
+#![warn(missing_docs)]
+
 pub mod config;
+pub mod plot;
 pub mod report;
 pub mod table;
 
@@ -13,20 +16,20 @@ use std::path::{Path, PathBuf};
 use clap::{Args, Parser, Subcommand, ValueEnum};
 use nalgebra::SVector;
 
-use crate::analysis::frf::{components, frequency_response, linear_grid};
-use crate::analysis::modal::{damped_modes, damping_matrix, Damping};
-use crate::analysis::simulate::{simulate, BaseMotion, Channel, Record, SimulationOptions};
-use crate::analysis::spectra::{band_limited_noise, cross_spectra, WelchOptions};
-use crate::models::{HeadNeck4, HeadNeck6, ThetaH1};
-use crate::thesis::case::{properties_with, CaseProperties};
-use crate::thesis::data::{HelmetCase, TABLE7};
-use crate::thesis::helmet_study::{
+use config::Inputs;
+use model::analysis::frf::{components, frequency_response, linear_grid};
+use model::analysis::modal::{damped_modes, damping_matrix, Damping};
+use model::analysis::simulate::{simulate, BaseMotion, Channel, Record, SimulationOptions};
+use model::analysis::spectra::{band_limited_noise, cross_spectra, WelchOptions};
+use model::models::{HeadNeck4, HeadNeck6, ThetaH1};
+use model::Model;
+use table::{num, Table};
+use thesis::case::{properties_with, CaseProperties};
+use thesis::data::{HelmetCase, TABLE7};
+use thesis::helmet_study::{
     beta_for_frequency, modes_at, stability_threshold, ModelKind, OperatingPointKind,
 };
-use crate::thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_cm_to_n_m, n_m_to_n_cm};
-use crate::Model;
-use config::Inputs;
-use table::{num, Table};
+use thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_cm_to_n_m, n_m_to_n_cm};
 
 /// A failure of the command: a message for the user and the exit code.
 #[derive(Debug, Clone, PartialEq)]
@@ -49,7 +52,7 @@ fn err(e: impl fmt::Display) -> CliError {
 #[command(name = "headneck", version)]
 pub struct Cli {
     /// TOML parameter file overriding the thesis's data and the assumptions
-    /// (see model/examples/parameters.toml).
+    /// (see model/cli/examples/parameters.toml).
     #[arg(long, global = true, value_name = "FILE")]
     pub params: Option<PathBuf>,
     /// No progress bars.
@@ -465,7 +468,7 @@ pub fn cases_table(inp: &Inputs) -> Result<Table, CliError> {
 
 /// Table 7 next to the computed static constants.
 pub fn statics_table(inp: &Inputs) -> Result<Table, CliError> {
-    use crate::thesis::statics::{static_spring_constant, static_spring_constants_4dof};
+    use thesis::statics::{static_spring_constant, static_spring_constants_4dof};
     let mut t = Table::new(&[
         "case",
         "treatment",
@@ -497,7 +500,7 @@ fn modal_damped<M, const N: usize, const C: usize, const K: usize>(
     params: &M::Parameters,
     q0: &SVector<f64, N>,
     ratio: f64,
-) -> Result<Vec<crate::analysis::modal::DampedMode>, CliError>
+) -> Result<Vec<model::analysis::modal::DampedMode>, CliError>
 where
     M: Model<N, C, K>,
 {
@@ -617,7 +620,7 @@ where
     let lin = M::linearize(params, q0);
     // An unstable operating point has no steady response: the finite numbers the linear
     // solve would still print describe nothing a base excitation can produce.
-    crate::analysis::stability::stability(&lin, &M::COORDINATES)
+    model::analysis::stability::stability(&lin, &M::COORDINATES)
         .and_then(|s| s.require())
         .map_err(|e| CliError(format!("{e}: no steady frequency response (raise --beta)")))?;
     let c = damping_matrix(&lin.m0, &lin.c0, &lin.k0, Damping::Modal { ratio: damping })
@@ -826,7 +829,7 @@ fn simulate_cmd(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, C
     };
     let spinner = progress(quiet, None, "simulating");
     // Zero-neutral springs: start at rest in the static equilibrium (Newton from the posture).
-    let q0 = crate::thesis::statics::static_equilibrium::<HeadNeck4, 4, 3, 6>(
+    let q0 = model::analysis::statics::static_equilibrium::<HeadNeck4, 4, 3, 6>(
         &params,
         p.operating_point(),
     )
@@ -985,7 +988,7 @@ fn spectra(a: &SpectraArgs) -> Result<String, CliError> {
 }
 
 fn oneeq(a: &OneeqArgs, inp: &Inputs) -> Result<String, CliError> {
-    use crate::thesis::oneeq::{
+    use thesis::oneeq::{
         format_table, formula_resonance_hz, imaginary_peak, inputs_for, run, Entry,
     };
     let entry = match a.entry {
@@ -1054,7 +1057,8 @@ fn oneeq(a: &OneeqArgs, inp: &Inputs) -> Result<String, CliError> {
 }
 
 fn fit(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
-    use crate::analysis::fit::{band_weights, fit_theta_h1_with, read_frf_csv, ThetaH1FitOptions};
+    use model::analysis::fit::{band_weights, read_frf_csv};
+    use thesis::fit::{fit_theta_h1_with, ThetaH1FitOptions};
     let case = case_named(&a.case)?;
     let p = case_properties(inp, case)?;
     let data = read_frf_csv(&read(&a.data, "frequency response")?)

@@ -2,15 +2,13 @@
 //! static equilibrium for given springs, and an honest comparison with Table 7's printed values
 //! under several readings of the thesis's computation.
 
-use nalgebra::SVector;
 use std::fmt;
 
-use super::case::{properties, Assumptions, CaseProperties};
-use super::combine::PropertyError;
-use super::data::{HelmetCase, TABLE7};
-use super::units::{m_to_cm, n_m_to_n_cm};
-use crate::analysis::dense;
-use crate::{Base, Model, ModelError, ParameterSet};
+use crate::case::{properties, Assumptions, CaseProperties};
+use crate::combine::PropertyError;
+use crate::data::{HelmetCase, TABLE7};
+use crate::units::{m_to_cm, n_m_to_n_cm};
+use model::analysis::statics::EquilibriumError;
 
 /// The thesis's static condition for the 1-DOF model,
 /// `beta theta_H0 = m_H L_H g sin theta_H0`, solved for beta (N·m/rad).
@@ -36,29 +34,11 @@ pub fn static_spring_constants_4dof(p: &CaseProperties, g: f64) -> (f64, f64) {
     (beta_h, beta_n)
 }
 
-/// A static equilibrium found by Newton's method.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Equilibrium<const N: usize> {
-    /// The equilibrium configuration.
-    pub q: SVector<f64, N>,
-    /// Newton iterations used.
-    pub iterations: usize,
-    /// Norm of the static residual at `q`.
-    pub residual_norm: f64,
-}
-
-/// Why the static equilibrium could not be found.
+/// Why a statics computation of a case failed.
 #[derive(Debug, Clone, PartialEq)]
 pub enum StaticsError {
-    /// Invalid parameters.
-    Model(ModelError),
-    /// The stiffness matrix K0 is singular along the way.
-    SingularStiffness,
-    /// No convergence within the iteration limit.
-    NoConvergence {
-        /// Residual norm at the last iterate.
-        residual_norm: f64,
-    },
+    /// The static equilibrium could not be found.
+    Equilibrium(EquilibriumError),
     /// Invalid mass properties.
     Properties(PropertyError),
 }
@@ -66,75 +46,31 @@ pub enum StaticsError {
 impl fmt::Display for StaticsError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            StaticsError::Model(e) => write!(f, "{e}"),
-            StaticsError::SingularStiffness => {
-                write!(
-                    f,
-                    "the stiffness matrix is singular: no unique static equilibrium nearby"
-                )
-            }
-            StaticsError::NoConvergence { residual_norm } => write!(
-                f,
-                "Newton's method did not converge (static residual {residual_norm:.3e})"
-            ),
+            StaticsError::Equilibrium(e) => write!(f, "{e}"),
             StaticsError::Properties(e) => write!(f, "{e}"),
         }
     }
 }
 
-impl std::error::Error for StaticsError {}
+impl std::error::Error for StaticsError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            StaticsError::Equilibrium(e) => Some(e),
+            StaticsError::Properties(e) => Some(e),
+        }
+    }
+}
 
-/// Solves `r(q, 0, 0, base at rest) = 0` by Newton's method with the exact Jacobian K0 of the
-/// generated linearization and a backtracking line search, from `start`.
-pub fn static_equilibrium<M, const N: usize, const C: usize, const K: usize>(
-    p: &M::Parameters,
-    start: SVector<f64, N>,
-) -> Result<Equilibrium<N>, StaticsError>
-where
-    M: Model<N, C, K>,
-{
-    p.validate().map_err(StaticsError::Model)?;
-    if !start.iter().all(|v| v.is_finite()) {
-        return Err(StaticsError::Model(ModelError::NonFinite(
-            "the starting configuration",
-        )));
+impl From<EquilibriumError> for StaticsError {
+    fn from(e: EquilibriumError) -> Self {
+        StaticsError::Equilibrium(e)
     }
-    let zero = SVector::<f64, N>::zeros();
-    let rest = Base::<C>::at_rest();
-    let residual = |q: &SVector<f64, N>| M::residual(p, q, &zero, &zero, &rest);
-    let mut q = start;
-    let mut r = residual(&q);
-    let scale = 1.0 + r.norm();
-    for it in 0..100 {
-        let norm = r.norm();
-        if norm <= 1e-12 * scale {
-            return Ok(Equilibrium {
-                q,
-                iterations: it,
-                residual_norm: norm,
-            });
-        }
-        let k0 = dense::dmatrix(&M::linearize(p, &q).k0);
-        let step = k0
-            .lu()
-            .solve(&dense::dvector(&(-r)))
-            .and_then(|s| dense::svector::<N>(&s))
-            .ok_or(StaticsError::SingularStiffness)?;
-        let mut t = 1.0;
-        loop {
-            let trial = q + step * t;
-            let rt = residual(&trial);
-            if rt.norm() < norm || t < 1e-6 {
-                q = trial;
-                r = rt;
-                break;
-            }
-            t *= 0.5;
-        }
+}
+
+impl From<PropertyError> for StaticsError {
+    fn from(e: PropertyError) -> Self {
+        StaticsError::Properties(e)
     }
-    Err(StaticsError::NoConvergence {
-        residual_norm: r.norm(),
-    })
 }
 
 /// A reading of how the thesis may have computed its "calculated static values".
@@ -273,7 +209,9 @@ pub fn ear_canal_sensitivity(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::models::{HeadNeck4, ThetaH1};
+    use model::analysis::statics::{static_equilibrium, EquilibriumError};
+    use model::models::{HeadNeck4, ThetaH1};
+    use nalgebra::SVector;
 
     #[test]
     fn static_constant_makes_the_geometric_angle_an_equilibrium_of_the_1dof_model() {
@@ -308,7 +246,7 @@ mod tests {
         bad.m_h = -1.0;
         assert!(matches!(
             static_equilibrium::<ThetaH1, 1, 2, 3>(&bad, SVector::<f64, 1>::new(0.0)),
-            Err(StaticsError::Model(_))
+            Err(EquilibriumError::Model(_))
         ));
     }
 

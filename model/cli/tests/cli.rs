@@ -251,7 +251,7 @@ fn oneeq_and_fit() {
         .stdout(predicate::str::contains("PHASEANG"));
     let fixture = concat!(
         env!("CARGO_MANIFEST_DIR"),
-        "/tests/fixtures/headneck4_center_theta_h_frf.csv"
+        "/../thesis/tests/fixtures/headneck4_center_theta_h_frf.csv"
     );
     headneck()
         .args(["fit", "--data", fixture, "--free-gain", "--band-low", "2.5"])

@@ -14,15 +14,16 @@
 use nalgebra::SVector;
 use std::fmt;
 
-use super::case::{properties, Assumptions, CaseProperties};
-use super::combine::PropertyError;
-use super::data::{HelmetCase, TABLE7};
-use super::statics::{static_equilibrium, StaticsError};
-use super::units::n_cm_to_n_m;
-use crate::analysis::stability::{stability, Stability, UnstableMode};
-use crate::analysis::AnalysisError;
-use crate::models::{HeadNeck4, HeadNeck6, ThetaH1};
-use crate::Model;
+use crate::case::{properties, Assumptions, CaseProperties};
+use crate::combine::PropertyError;
+use crate::data::{HelmetCase, TABLE7};
+use crate::statics::StaticsError;
+use crate::units::n_cm_to_n_m;
+use model::analysis::stability::{stability, Stability, UnstableMode};
+use model::analysis::statics::static_equilibrium;
+use model::analysis::AnalysisError;
+use model::models::{HeadNeck4, HeadNeck6, ThetaH1};
+use model::Model;
 
 /// Which model of the case.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -135,7 +136,7 @@ pub fn modes_at(
             let mut q0 = SVector::<f64, 1>::new(p.theta_h0);
             if op == OperatingPointKind::Equilibrium {
                 q0 = static_equilibrium::<ThetaH1, 1, 2, 3>(&params, q0)
-                    .map_err(StudyError::Statics)?
+                    .map_err(|e| StudyError::Statics(e.into()))?
                     .q;
             }
             let s = stability(&ThetaH1::linearize(&params, &q0), &ThetaH1::COORDINATES)
@@ -147,7 +148,7 @@ pub fn modes_at(
             let mut q0 = p.operating_point();
             if op == OperatingPointKind::Equilibrium {
                 q0 = static_equilibrium::<HeadNeck4, 4, 3, 6>(&params, q0)
-                    .map_err(StudyError::Statics)?
+                    .map_err(|e| StudyError::Statics(e.into()))?
                     .q;
             }
             let s = stability(&HeadNeck4::linearize(&params, &q0), &HeadNeck4::COORDINATES)
@@ -162,7 +163,7 @@ pub fn modes_at(
             let mut q0 = p.operating_point6();
             if op == OperatingPointKind::Equilibrium {
                 q0 = static_equilibrium::<HeadNeck6, 6, 3, 6>(&params, q0)
-                    .map_err(StudyError::Statics)?
+                    .map_err(|e| StudyError::Statics(e.into()))?
                     .q;
             }
             let s = stability(&HeadNeck6::linearize(&params, &q0), &HeadNeck6::COORDINATES)

@@ -18,7 +18,7 @@
 //! function of the input alone (same chart, same string).
 //!
 //! ```
-//! use model::report::plot::{render_svg, Chart, Series, Style};
+//! use headneck::plot::{render_svg, Chart, Series, Style};
 //!
 //! let f: Vec<f64> = (0..=100).map(|i| f64::from(i) * 0.1).collect();
 //! let im: Vec<f64> = f.iter().map(|&f| -f / ((25.0 - f * f).powi(2) + f * f)).collect();

@@ -1,6 +1,6 @@
 //! ONEEQ.FOR (the thesis's Appendix C), reimplemented as listed - its frequency loop, time
 //! grid, response formula and its own unit mix - with the IMSL FTFREQ step done by
-//! [`crate::analysis::spectra`].
+//! [`model::analysis::spectra`].
 //!
 //! **This module is the one deliberate exception to "SI inside"**: it reproduces the program,
 //! units and all. Its inputs are what the program prompts for: the combined head/helmet mass
@@ -34,7 +34,7 @@ use std::fmt;
 
 use nalgebra::Complex;
 
-use crate::analysis::spectra::{cross_spectra, Detrend, SpectraError, WelchOptions, Window};
+use model::analysis::spectra::{cross_spectra, Detrend, SpectraError, WelchOptions, Window};
 
 /// `PI = 3.14159D0` as in the listing.
 // The program's truncated pi, reproduced on purpose.
@@ -321,11 +321,11 @@ pub enum Entry {
 }
 
 /// ONEEQ's inputs for a helmet case and spring constant (N·cm/rad).
-pub fn inputs_for(p: &super::case::CaseProperties, btheth_n_cm: f64, entry: Entry) -> OneeqInputs {
+pub fn inputs_for(p: &crate::case::CaseProperties, btheth_n_cm: f64, entry: Entry) -> OneeqInputs {
     let (lh, iyyp) = match entry {
         Entry::AsPrompted => (
-            super::units::m_to_cm(p.len_h),
-            super::units::kg_m2_to_kg_cm2(p.head_helmet.inertia_cg[(1, 1)]),
+            crate::units::m_to_cm(p.len_h),
+            crate::units::kg_m2_to_kg_cm2(p.head_helmet.inertia_cg[(1, 1)]),
         ),
         Entry::Metres => (p.len_h, p.head_helmet.inertia_cg[(1, 1)]),
     };
