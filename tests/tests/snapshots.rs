@@ -3,9 +3,8 @@
 //! equations in Table 4's layout, and the generated Rust code of the models. Review changes
 //! with `cargo insta review`; CI fails on any unreviewed change.
 
-use headneck_tests::{lagrangian_input, CHAINS_SOURCE, HEAD_NECK4_SOURCE, THETA_H1_SOURCE};
-use model::models::{HeadNeck4, ThetaH1};
-use model::Model;
+use headneck_tests::lagrangian_input;
+use model::models::CATALOG;
 
 fn settings(description: &str) -> insta::Settings {
     let mut s = insta::Settings::clone_current();
@@ -15,43 +14,27 @@ fn settings(description: &str) -> insta::Settings {
     s
 }
 
+/// Table 3 and Table 4 of every model of the catalog, plain text and LaTeX.
 #[test]
-fn head_neck4_nonlinear_equations() {
-    settings("HeadNeck4: Lagrange's equations derived from the energies, grouped as Table 3").bind(
-        || {
-            insta::assert_snapshot!("head_neck4_table3_plain", HeadNeck4::EQUATIONS);
-            insta::assert_snapshot!("head_neck4_table3_latex", HeadNeck4::EQUATIONS_LATEX);
-        },
-    );
-}
-
-#[test]
-fn head_neck4_linearized_equations() {
-    settings("HeadNeck4: Jacobian linearization about q_0 (base at rest), grouped as Table 4")
+fn equations_of_every_model() {
+    for e in CATALOG {
+        let key = e.key();
+        let name = e.name;
+        settings(&format!(
+            "{name}: Lagrange's equations derived from the energies, grouped as Table 3"
+        ))
         .bind(|| {
-            insta::assert_snapshot!("head_neck4_table4_plain", HeadNeck4::LINEAR_EQUATIONS);
-            insta::assert_snapshot!("head_neck4_table4_latex", HeadNeck4::LINEAR_EQUATIONS_LATEX);
+            insta::assert_snapshot!(format!("{key}_table3_plain"), e.equations);
+            insta::assert_snapshot!(format!("{key}_table3_latex"), e.equations_latex);
         });
-}
-
-#[test]
-fn head_neck6_equations() {
-    use model::models::HeadNeck6;
-    settings("HeadNeck6 (lateral bending): derived equations and Jacobian linearization").bind(
-        || {
-            insta::assert_snapshot!("head_neck6_table3_plain", HeadNeck6::EQUATIONS);
-            insta::assert_snapshot!("head_neck6_table4_plain", HeadNeck6::LINEAR_EQUATIONS);
-            insta::assert_snapshot!("head_neck6_table3_latex", HeadNeck6::EQUATIONS_LATEX);
-        },
-    );
-}
-
-#[test]
-fn theta_h1_equations() {
-    settings("ThetaH1: the 1-DOF theta_H model of Section III").bind(|| {
-        insta::assert_snapshot!("theta_h1_equations", ThetaH1::EQUATIONS);
-        insta::assert_snapshot!("theta_h1_linear_equations", ThetaH1::LINEAR_EQUATIONS);
-    });
+        settings(&format!(
+            "{name}: Jacobian linearization about q_0 (base at rest), grouped as Table 4"
+        ))
+        .bind(|| {
+            insta::assert_snapshot!(format!("{key}_table4_plain"), e.linear_equations);
+            insta::assert_snapshot!(format!("{key}_table4_latex"), e.linear_equations_latex);
+        });
+    }
 }
 
 fn generated_code(source: &str, name: &str) -> String {
@@ -60,55 +43,50 @@ fn generated_code(source: &str, name: &str) -> String {
     prettyplease::unparse(&file)
 }
 
+/// The generated Rust of every model of the catalog (pretty-printed), so code changes are
+/// reviewable.
 #[test]
-fn generated_rust_code() {
-    settings("Generated Rust of the models (pretty-printed), so code changes are reviewable").bind(
-        || {
+fn generated_rust_of_every_model() {
+    for e in CATALOG {
+        settings(&format!(
+            "{}: generated Rust (pretty-printed), so code changes are reviewable",
+            e.name
+        ))
+        .bind(|| {
             insta::assert_snapshot!(
-                "head_neck4_generated_rust",
-                generated_code(HEAD_NECK4_SOURCE, "HeadNeck4")
+                format!("{}_generated_rust", e.key()),
+                generated_code(e.source, e.name)
             );
-            insta::assert_snapshot!(
-                "theta_h1_generated_rust",
-                generated_code(THETA_H1_SOURCE, "ThetaH1")
-            );
-            insta::assert_snapshot!(
-                "chain1_generated_rust",
-                generated_code(CHAINS_SOURCE, "Chain1")
-            );
-        },
-    );
+        });
+    }
 }
 
 #[test]
 fn expansion_is_deterministic() {
-    let a = generated_code(HEAD_NECK4_SOURCE, "HeadNeck4");
-    let b = generated_code(HEAD_NECK4_SOURCE, "HeadNeck4");
-    assert_eq!(a, b);
+    for e in CATALOG {
+        let a = generated_code(e.source, e.name);
+        let b = generated_code(e.source, e.name);
+        assert_eq!(a, b, "{}", e.name);
+    }
 }
 
 #[test]
 fn operation_counts_of_generated_functions() {
-    use model::models::{Chain1, Chain2, Chain3, Chain4};
-    let mut s = String::from("| model | ");
-    let names: Vec<&str> = HeadNeck4::OPERATION_COUNTS
+    let names: Vec<&str> = CATALOG[0]
+        .operation_counts
         .iter()
         .map(|(n, _)| *n)
         .collect();
-    s.push_str(&names.join(" | "));
-    s.push_str(" |\n");
-    let rows: [(&str, [(&str, usize); 7]); 7] = [
-        ("HeadNeck4", HeadNeck4::OPERATION_COUNTS),
-        ("HeadNeck6", model::models::HeadNeck6::OPERATION_COUNTS),
-        ("ThetaH1", ThetaH1::OPERATION_COUNTS),
-        ("Chain1", Chain1::OPERATION_COUNTS),
-        ("Chain2", Chain2::OPERATION_COUNTS),
-        ("Chain3", Chain3::OPERATION_COUNTS),
-        ("Chain4", Chain4::OPERATION_COUNTS),
-    ];
-    for (name, counts) in rows {
-        let cells: Vec<String> = counts.iter().map(|(_, c)| c.to_string()).collect();
-        s.push_str(&format!("| {name} | {} |\n", cells.join(" | ")));
+    let mut s = format!("| model | {} |\n", names.join(" | "));
+    for e in CATALOG {
+        let fns: Vec<&str> = e.operation_counts.iter().map(|(n, _)| *n).collect();
+        assert_eq!(fns, names, "{} counts other functions", e.name);
+        let cells: Vec<String> = e
+            .operation_counts
+            .iter()
+            .map(|(_, c)| c.to_string())
+            .collect();
+        s.push_str(&format!("| {} | {} |\n", e.name, cells.join(" | ")));
     }
     settings("Operations of each generated function (the rule of derivation::codegen::shape)")
         .bind(|| insta::assert_snapshot!("operation_counts", s));
