@@ -1,6 +1,6 @@
 //! Derives the thesis's 4-DOF head-neck equations (Hayes 1988, Appendix A kinematics and
 //! Table 2 energies) and prints them in the layout of Tables 3 and 4, as plain text and LaTeX.
-use derivation::tables::{linear_table, nonlinear_table, render, Format};
+use derivation::equation_layout::{linear_table, nonlinear_table, render, Format};
 use derivation::{pipeline, systems, Pool};
 
 fn main() {

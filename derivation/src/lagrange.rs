@@ -441,7 +441,7 @@ fn check_symmetric(pool: &mut Pool, mass: &[Vec<Id>]) -> Result<(), DeriveError>
                 continue;
             }
             let d = pool.sub(mass[i][j], mass[j][i]);
-            if !crate::zero::is_zero(pool, d) {
+            if !crate::equality::identically_zero(pool, d) {
                 return Err(DeriveError::MassNotSymmetric { i, j });
             }
         }

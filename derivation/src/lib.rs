@@ -22,11 +22,13 @@
 pub mod calculus;
 pub mod codegen;
 pub mod eval;
+pub mod equality;
+pub mod equation_layout;
 pub mod expand;
 pub mod expr;
 pub mod lagrange;
+pub mod lagrangian;
 pub mod linearize;
-pub mod model;
 pub mod number;
 pub mod order;
 pub mod parse;
@@ -34,10 +36,8 @@ pub mod pipeline;
 pub mod print;
 pub mod symbol;
 pub mod systems;
-pub mod tables;
 pub mod trig;
 pub mod vector;
-pub mod zero;
 
 pub use eval::{Env, EvalError};
 pub use expr::{BuildError, Func, Id, Node, Pool, SymbolId};

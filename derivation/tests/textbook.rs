@@ -3,7 +3,7 @@
 
 use derivation::lagrange::{derive, Equations, MechanicalSystem};
 use derivation::parse::{parse_scalar, parse_text, Scope};
-use derivation::{zero, Pool, Symbol, SymbolId};
+use derivation::{equality, Pool, Symbol, SymbolId};
 
 struct Case {
     pool: Pool,
@@ -56,7 +56,7 @@ impl Case {
         let got = eq.residual[i];
         let (g, w) = (self.pool.to_plain(got), self.pool.to_plain(want_s));
         assert!(
-            zero::equal(&mut self.pool, got, want),
+            equality::equal(&mut self.pool, got, want),
             "equation {i}: got {g}, want {w}"
         );
         assert_eq!(

@@ -10,7 +10,7 @@ use std::collections::HashMap;
 use derivation::lagrange::{derive, rest_of_residual, Equations};
 use derivation::linearize::linearize;
 use derivation::parse::{parse_scalar, Scope};
-use derivation::zero::SplitMix;
+use derivation::equality::SplitMix;
 use derivation::{systems, Env, Id, Node, Pool, SymbolId, SymbolKind};
 
 fn thesis() -> (Pool, Equations, Scope) {

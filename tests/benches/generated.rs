@@ -25,7 +25,7 @@ fn expansion(c: &mut Criterion) {
     for (name, src) in cases {
         let tokens = lagrangian_input(src, name);
         g.bench_with_input(BenchmarkId::from_parameter(name), &tokens, |b, t| {
-            b.iter(|| black_box(derivation::model::expand(t.clone())))
+            b.iter(|| black_box(derivation::lagrangian::generate(t.clone())))
         });
     }
     g.finish();

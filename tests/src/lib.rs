@@ -71,7 +71,7 @@ pub fn lagrangian_input(source: &str, model_name: &str) -> proc_macro2::TokenStr
         if let syn::Item::Macro(m) = item {
             if m.mac.path.is_ident("lagrangian") {
                 let tokens = m.mac.tokens.clone();
-                let def: derivation::model::ast::ModelDef =
+                let def: derivation::lagrangian::ast::LagrangianDef =
                     syn::parse2(tokens.clone()).expect("model definition parses");
                 if def.name == model_name {
                     return tokens;
@@ -92,9 +92,9 @@ pub const HEAD_NECK6_SOURCE: &str = include_str!("../../model/src/models/head_ne
 pub const CHAINS_SOURCE: &str = include_str!("../../model/src/models/chains.rs");
 
 /// Builds (checks and derives) a model from its source, as the macro does.
-pub fn build_model(source: &str, name: &str) -> derivation::model::build::Built {
+pub fn build_model(source: &str, name: &str) -> derivation::lagrangian::check::Built {
     let def = syn::parse2(lagrangian_input(source, name)).expect("parses");
-    derivation::model::build::build(def).expect("derives")
+    derivation::lagrangian::check::build(def).expect("derives")
 }
 
 pub mod hand_written;

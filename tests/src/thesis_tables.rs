@@ -9,13 +9,13 @@
 //! the same classifier ([`derivation::lagrange::split_terms`]), so each group (the coefficient
 //! of an acceleration, of a velocity product, of a spring constant, of g, of an excitation
 //! acceleration...) is compared on its own: symbolically (identical canonical form) and
-//! numerically (seeded random evaluation, [`derivation::zero::equal`]).
+//! numerically (seeded random evaluation, [`derivation::equality::equal`]).
 
 use std::collections::BTreeMap;
 
 use derivation::lagrange::split_terms;
 use derivation::parse::{parse_scalar, Scope};
-use derivation::{zero, Id, Node, Pool, SymbolId, SymbolKind};
+use derivation::{equality, Id, Node, Pool, SymbolId, SymbolKind};
 
 /// One block of a transcribed table.
 #[derive(Debug, Clone)]
@@ -173,7 +173,7 @@ fn compare_maps(
             let d = *derived.get(&k).unwrap_or(&zero);
             let p = pool.simplify(p);
             let d = pool.simplify(d);
-            let equal = zero::equal(pool, p, d);
+            let equal = equality::equal(pool, p, d);
             GroupComparison {
                 printed: factored(pool, p),
                 derived: factored(pool, d),

@@ -2,7 +2,7 @@
 //! and linear matrices agree at random points; linear matrices equal finite differences of the
 //! generated residual; M is symmetric positive definite; free undamped motion conserves T + V.
 
-use derivation::zero::SplitMix;
+use derivation::equality::SplitMix;
 use headneck_tests::{bind_state, build_model, State, HEAD_NECK4_SOURCE, THETA_H1_SOURCE};
 use model::models::{HeadNeck4, HeadNeck4Parameters, ThetaH1, ThetaH1Parameters};
 use model::{Base, Model, ParameterSet};

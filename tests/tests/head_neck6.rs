@@ -3,7 +3,7 @@
 //! linear matrices as finite differences, and the term list by which the exact angular velocity
 //! differs from the thesis's simplification.
 
-use derivation::zero::SplitMix;
+use derivation::equality::SplitMix;
 use headneck_tests::thesis_tables::{compare_equation, label};
 use headneck_tests::{build_model, HEAD_NECK4_SOURCE};
 use model::analysis::simulate::{simulate, BaseMotion, SimulationOptions};

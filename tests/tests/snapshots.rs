@@ -55,7 +55,7 @@ fn theta_h1_equations() {
 }
 
 fn generated_code(source: &str, name: &str) -> String {
-    let tokens = derivation::model::expand(lagrangian_input(source, name));
+    let tokens = derivation::lagrangian::generate(lagrangian_input(source, name));
     let file: syn::File = syn::parse2(tokens).expect("generated code parses as a file");
     prettyplease::unparse(&file)
 }

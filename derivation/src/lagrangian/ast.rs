@@ -117,7 +117,7 @@ pub enum Item {
 
 /// A whole model definition.
 #[derive(Debug, Clone)]
-pub struct ModelDef {
+pub struct LagrangianDef {
     /// Doc comments and attributes of the model.
     pub attrs: Vec<Attribute>,
     /// Visibility of the generated items.
@@ -279,7 +279,7 @@ impl Parse for Item {
     }
 }
 
-impl Parse for ModelDef {
+impl Parse for LagrangianDef {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let attrs = input.call(Attribute::parse_outer)?;
         let vis: Visibility = input.parse()?;
@@ -293,7 +293,7 @@ impl Parse for ModelDef {
         if !input.is_empty() {
             return Err(input.error("expected one model per `lagrangian!` invocation"));
         }
-        Ok(ModelDef {
+        Ok(LagrangianDef {
             attrs,
             vis,
             name,

@@ -1,5 +1,5 @@
-//! Semantic zero-testing: symbolic simplification first, then seeded random evaluation.
-//!
+//! Semantic equality of expressions ("are these equal?"): symbolic simplification first, then
+//! seeded random evaluation.
 //! Structural equality is id equality, but expressions equal only through identities the
 //! canonical form does not apply are recognised here: an expression that simplifies to 0 is
 //! zero; otherwise it is evaluated at a fixed set of pseudo-random points (seeded, so the
@@ -32,7 +32,7 @@ impl SplitMix {
 
 /// Whether `id` is identically zero (simplification, then 8 seeded random points in
 /// `[0.3, 1.7)` for every symbol).
-pub fn is_zero(pool: &mut Pool, id: Id) -> bool {
+pub fn identically_zero(pool: &mut Pool, id: Id) -> bool {
     let s = pool.simplify(id);
     if s == pool.zero() {
         return true;
@@ -58,6 +58,6 @@ pub fn is_zero(pool: &mut Pool, id: Id) -> bool {
 pub fn equal(pool: &mut Pool, a: Id, b: Id) -> bool {
     a == b || {
         let d = pool.sub(a, b);
-        is_zero(pool, d)
+        identically_zero(pool, d)
     }
 }

@@ -7,7 +7,7 @@ use std::collections::HashMap;
 use proc_macro2::Span;
 use syn::Ident;
 
-use super::ast::{Decl, Expr, Item, ModelDef, Output};
+use super::ast::{Decl, Expr, Item, LagrangianDef, Output};
 use crate::expr::{Id, Pool, SymbolId};
 use crate::lagrange::{DeriveError, MechanicalSystem};
 use crate::parse::{parse_tokens, Scope, Value, FUNCTIONS};
@@ -31,7 +31,7 @@ pub struct Built {
     /// The pool holding every expression.
     pub pool: Pool,
     /// The parsed definition.
-    pub def: ModelDef,
+    pub def: LagrangianDef,
     /// Declared coordinates, parameters, excitation channels.
     pub coordinates: Vec<Decl>,
     /// Parameters.
@@ -113,7 +113,7 @@ struct Sections<'a> {
     lets: Vec<(&'a Ident, &'a Expr)>,
 }
 
-fn sections<'a>(def: &'a ModelDef, errors: &mut Errors) -> Sections<'a> {
+fn sections<'a>(def: &'a LagrangianDef, errors: &mut Errors) -> Sections<'a> {
     let mut s = Sections {
         coordinates: None,
         parameters: None,
@@ -169,7 +169,7 @@ fn sections<'a>(def: &'a ModelDef, errors: &mut Errors) -> Sections<'a> {
 const RESERVED: &[&str] = &["t"];
 
 /// Checks declarations and derives the model.
-pub fn build(def: ModelDef) -> Result<Built, syn::Error> {
+pub fn build(def: LagrangianDef) -> Result<Built, syn::Error> {
     let mut errors = Errors::default();
     let sec = sections(&def, &mut errors);
     let empty: Vec<Decl> = Vec::new();

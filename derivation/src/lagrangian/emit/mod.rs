@@ -9,11 +9,11 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 
 use super::ast::Bound;
-use super::build::{doc_lines, Built};
+use super::check::{doc_lines, Built};
 use crate::codegen::{self, CompileOptions, Program};
 use crate::expr::{Id, Pool, SymbolId};
 use crate::symbol::SymbolKind;
-use crate::tables::{linear_table, nonlinear_table, render, Format};
+use crate::equation_layout::{linear_table, nonlinear_table, render, Format};
 
 fn upper_snake(s: &str) -> String {
     s.to_uppercase()
