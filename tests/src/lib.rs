@@ -63,23 +63,12 @@ pub fn bind_state(pool: &Pool, param: &dyn Fn(&str) -> Option<f64>, st: &State) 
     env
 }
 
-/// The token stream inside the first `lagrangian! { ... }` invocation named `model_name` in a
-/// source file of the `model` crate (so tests and benchmarks use the model's own definition).
+/// The token stream inside the `lagrangian! { ... }` invocation named `model_name` in a
+/// source file of the `model` crate (so tests and benchmarks use the model's own definition);
+/// a thin wrapper over [`derivation::lagrangian::source::find`] that fails the test on error.
 pub fn lagrangian_input(source: &str, model_name: &str) -> proc_macro2::TokenStream {
-    let file: syn::File = syn::parse_file(source).expect("model source parses");
-    for item in file.items {
-        if let syn::Item::Macro(m) = item {
-            if m.mac.path.is_ident("lagrangian") {
-                let tokens = m.mac.tokens.clone();
-                let def: derivation::lagrangian::ast::LagrangianDef =
-                    syn::parse2(tokens.clone()).expect("model definition parses");
-                if def.name == model_name {
-                    return tokens;
-                }
-            }
-        }
-    }
-    panic!("no lagrangian! invocation named {model_name}");
+    derivation::lagrangian::source::find(source, model_name)
+        .unwrap_or_else(|e| panic!("{model_name}: {e}"))
 }
 
 /// The source of the HeadNeck4 model.
@@ -91,10 +80,10 @@ pub const HEAD_NECK6_SOURCE: &str = include_str!("../../model/src/models/head_ne
 /// The source of the chain models.
 pub const CHAINS_SOURCE: &str = include_str!("../../model/src/models/chains.rs");
 
-/// Builds (checks and derives) a model from its source, as the macro does.
-pub fn build_model(source: &str, name: &str) -> derivation::lagrangian::check::Built {
-    let def = syn::parse2(lagrangian_input(source, name)).expect("parses");
-    derivation::lagrangian::check::build(def).expect("derives")
+/// Builds (checks and derives) a model from its source, as the macro does (a thin wrapper
+/// over [`derivation::lagrangian::source::build`] that fails the test on error).
+pub fn build_model(source: &str, name: &str) -> derivation::lagrangian::derive::Built {
+    derivation::lagrangian::source::build(source, name).unwrap_or_else(|e| panic!("{name}: {e}"))
 }
 
 pub mod hand_written;

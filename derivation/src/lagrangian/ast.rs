@@ -11,7 +11,9 @@
 //!             | ("kinetic" | "potential" | "dissipation") "=" expr ";"
 //!             | "forces"  "{" (Ident ":" expr),* "}"
 //!             | "outputs" "{" (attr* Ident "=" expr),* "}"
-//! decl       := attr* Ident ("[" unit-tokens "]")? ((">" | ">=") "0")? ("tex" LitStr)?
+//! decl       := attr* Ident ("[" unit-tokens "]")? ((">" | ">=") "0")? ("=" default)?
+//!               ("tex" LitStr)?
+//! default    := expr (a constant: numbers and functions of numbers; parameters only)
 //! ```
 
 use proc_macro2::{Span, TokenStream, TokenTree};
@@ -50,6 +52,9 @@ pub struct Decl {
     pub unit: Option<String>,
     /// Sign constraint checked by the generated validation.
     pub bound: Option<Bound>,
+    /// Default value (`= 0`), a constant expression; only parameters may have one. Checked
+    /// against the bound at compile time.
+    pub default: Option<Expr>,
     /// LaTeX form for printed equations (`tex "L_{N}"`).
     pub tex: Option<String>,
 }
@@ -181,6 +186,12 @@ impl Parse for Decl {
         } else {
             None
         };
+        let default = if input.peek(Token![=]) {
+            input.parse::<Token![=]>()?;
+            Some(default_value(input)?)
+        } else {
+            None
+        };
         let tex = if input.peek(kw::tex) {
             input.parse::<kw::tex>()?;
             let lit: syn::LitStr = input.parse()?;
@@ -193,9 +204,27 @@ impl Parse for Decl {
             name,
             unit,
             bound,
+            default,
             tex,
         })
     }
+}
+
+/// The tokens of a default value: up to the `,` ending the declaration or its `tex`.
+fn default_value(input: ParseStream) -> syn::Result<Expr> {
+    let span = input.span();
+    let mut tokens = TokenStream::new();
+    while !input.is_empty() && !input.peek(Token![,]) && !input.peek(kw::tex) {
+        let t: TokenTree = input.parse()?;
+        tokens.extend([t]);
+    }
+    if tokens.is_empty() {
+        return Err(syn::Error::new(
+            span,
+            "expected a default value after `=`, such as `= 0`",
+        ));
+    }
+    Ok(Expr { tokens, span })
 }
 
 fn zero_literal(input: ParseStream) -> syn::Result<()> {

@@ -1,70 +1,38 @@
-//! Check and derive: validate the declarations, parse every expression against the declared
-//! names, and run the derivation pipeline. Every mistake becomes a `syn::Error` pointing at
-//! the offending token; independent mistakes are collected and reported together.
+//! Check: validate the declarations and parse every expression against the declared names.
+//! Every mistake becomes a `syn::Error` pointing at the offending token; independent mistakes
+//! are collected in a [`Ctxt`] (as serde_derive does) and reported together. The checks that
+//! need the derived equations (what the mass matrix and the residual depend on) are here too,
+//! in [`derived_equations`], so that every user-facing rule lives in this one file.
 
-use std::collections::HashMap;
+use std::collections::BTreeMap;
 
-use proc_macro2::Span;
+use proc_macro2::{Span, TokenStream};
 use syn::Ident;
 
-use super::ast::{Decl, Expr, Item, LagrangianDef, Output};
+use super::ast::{Bound, Decl, Expr, Item, LagrangianDef, Output};
+use crate::eval::Env;
 use crate::expr::{Id, Pool, SymbolId};
 use crate::lagrange::{DeriveError, MechanicalSystem};
 use crate::parse::{parse_tokens, Scope, Value, FUNCTIONS};
-use crate::pipeline::{self, Derived};
+use crate::pipeline::Derived;
 use crate::symbol::{Symbol, SymbolKind};
-
-/// A scalar output channel: one component of a named output.
-#[derive(Debug, Clone)]
-pub struct OutputChannel {
-    /// `head_position.x` style name (`name` alone for a scalar output).
-    pub name: String,
-    /// The output's doc comment lines.
-    pub docs: Vec<String>,
-    /// Value, first and second time derivative.
-    pub value: [Id; 3],
-}
-
-/// Everything the emitter needs.
-#[derive(Debug, Clone)]
-pub struct Built {
-    /// The pool holding every expression.
-    pub pool: Pool,
-    /// The parsed definition.
-    pub def: LagrangianDef,
-    /// Declared coordinates, parameters, excitation channels.
-    pub coordinates: Vec<Decl>,
-    /// Parameters.
-    pub parameters: Vec<Decl>,
-    /// Excitation channels.
-    pub excitation: Vec<Decl>,
-    /// Their symbols, in the same order.
-    pub coordinate_symbols: Vec<SymbolId>,
-    /// Parameter symbols.
-    pub parameter_symbols: Vec<SymbolId>,
-    /// Channel symbols.
-    pub channel_symbols: Vec<SymbolId>,
-    /// The energies.
-    pub system: MechanicalSystem,
-    /// Equations, linearization and the mass/forcing program.
-    pub derived: Derived,
-    /// Scalar output channels.
-    pub outputs: Vec<OutputChannel>,
-    /// Span of the kinetic energy (for errors found late).
-    pub kinetic_span: Span,
-}
 
 /// Collects errors so several independent ones are reported at once.
 #[derive(Default)]
-pub struct Errors(Option<syn::Error>);
+pub struct Ctxt(Option<syn::Error>);
 
-impl Errors {
+impl Ctxt {
     /// Adds an error.
     pub fn push(&mut self, e: syn::Error) {
         match &mut self.0 {
             Some(all) => all.combine(e),
             None => self.0 = Some(e),
         }
+    }
+
+    /// Adds an error at `span`.
+    pub fn error(&mut self, span: Span, message: impl std::fmt::Display) {
+        self.push(syn::Error::new(span, message));
     }
 
     /// `Err` with all errors, if any.
@@ -81,7 +49,62 @@ impl Errors {
     }
 }
 
-fn docs_of(attrs: &[syn::Attribute]) -> Vec<String> {
+/// A named output as written: its scalar components (one, or `x`, `y`, `z` of a vector), each
+/// a function of positions only. Its derivatives are taken by [`super::derive`].
+#[derive(Debug, Clone)]
+pub struct OutputExpr {
+    /// The output's doc comment lines.
+    pub docs: Vec<String>,
+    /// `(name, value)` per component: `head.x` style names, `name` alone for a scalar.
+    pub components: Vec<(String, Id)>,
+}
+
+/// The token streams of the energies, so errors found only by the derivation point at the
+/// energy they come from (the kinetic energy stands in for an absent one).
+#[derive(Debug, Clone, Default)]
+pub struct EnergyTokens {
+    /// `kinetic = ...;`
+    pub kinetic: TokenStream,
+    /// `potential = ...;`
+    pub potential: TokenStream,
+    /// `dissipation = ...;`
+    pub dissipation: TokenStream,
+}
+
+/// A checked definition: declarations, their symbols, and every expression parsed.
+#[derive(Debug, Clone)]
+pub struct Checked {
+    /// The pool holding every expression.
+    pub pool: Pool,
+    /// The parsed definition.
+    pub def: LagrangianDef,
+    /// Declared coordinates.
+    pub coordinates: Vec<Decl>,
+    /// Declared parameters.
+    pub parameters: Vec<Decl>,
+    /// Declared excitation channels.
+    pub excitation: Vec<Decl>,
+    /// Coordinate symbols, in declaration order.
+    pub coordinate_symbols: Vec<SymbolId>,
+    /// Parameter symbols, in declaration order.
+    pub parameter_symbols: Vec<SymbolId>,
+    /// Channel symbols, in declaration order.
+    pub channel_symbols: Vec<SymbolId>,
+    /// The value of each parameter's default (`None`: the parameter is required), in
+    /// declaration order; every value is finite and satisfies the parameter's bound.
+    pub defaults: Vec<Option<f64>>,
+    /// The energies and generalized forces.
+    pub system: MechanicalSystem,
+    /// Named outputs, in declaration order.
+    pub outputs: Vec<OutputExpr>,
+    /// The energies' tokens, for errors found late.
+    pub energy_tokens: EnergyTokens,
+    /// Span of the kinetic energy (for errors found late).
+    pub kinetic_span: Span,
+}
+
+/// Doc lines of attributes (`/// text` and `#[doc = "text"]`), trimmed.
+pub fn doc_lines(attrs: &[syn::Attribute]) -> Vec<String> {
     attrs
         .iter()
         .filter(|a| a.path().is_ident("doc"))
@@ -98,27 +121,40 @@ fn docs_of(attrs: &[syn::Attribute]) -> Vec<String> {
         .collect()
 }
 
-/// Doc lines of attributes (for the emitter).
-pub fn doc_lines(attrs: &[syn::Attribute]) -> Vec<String> {
-    docs_of(attrs)
-}
-
+/// The body's items sorted by kind, each section at most once.
 struct Sections<'a> {
     coordinates: Option<(Span, &'a Vec<Decl>)>,
     parameters: Option<(Span, &'a Vec<Decl>)>,
     excitation: Option<(Span, &'a Vec<Decl>)>,
-    energies: HashMap<&'static str, (Span, &'a Expr)>,
+    energies: BTreeMap<&'static str, (Span, &'a Expr)>,
     forces: Option<(Span, &'a Vec<(Ident, Expr)>)>,
     outputs: Option<(Span, &'a Vec<Output>)>,
     lets: Vec<(&'a Ident, &'a Expr)>,
 }
 
-fn sections<'a>(def: &'a LagrangianDef, errors: &mut Errors) -> Sections<'a> {
+impl<'a> Sections<'a> {
+    fn decls(&self) -> [(&'static str, &'a [Decl]); 3] {
+        fn of<'a>(s: Option<(Span, &'a Vec<Decl>)>) -> &'a [Decl] {
+            s.map_or(&[][..], |(_, v)| v.as_slice())
+        }
+        [
+            ("coordinate", of(self.coordinates)),
+            ("parameter", of(self.parameters)),
+            ("excitation channel", of(self.excitation)),
+        ]
+    }
+
+    fn tokens_of(&self, key: &str) -> Option<TokenStream> {
+        self.energies.get(key).map(|(_, e)| e.tokens.clone())
+    }
+}
+
+fn sections<'a>(def: &'a LagrangianDef, cx: &mut Ctxt) -> Sections<'a> {
     let mut s = Sections {
         coordinates: None,
         parameters: None,
         excitation: None,
-        energies: HashMap::new(),
+        energies: BTreeMap::new(),
         forces: None,
         outputs: None,
         lets: Vec::new(),
@@ -127,38 +163,35 @@ fn sections<'a>(def: &'a LagrangianDef, errors: &mut Errors) -> Sections<'a> {
                 span: Span,
                 v: &'a Vec<Decl>,
                 what: &str,
-                errors: &mut Errors| {
+                cx: &mut Ctxt| {
         if slot.is_some() {
-            errors.push(syn::Error::new(
+            cx.error(
                 span,
                 format!("`{what}` appears twice: declare all {what} in one block"),
-            ));
+            );
         } else {
             *slot = Some((span, v));
         }
     };
     for item in &def.items {
         match item {
-            Item::Coordinates(sp, v) => once(&mut s.coordinates, *sp, v, "coordinates", errors),
-            Item::Parameters(sp, v) => once(&mut s.parameters, *sp, v, "parameters", errors),
-            Item::Excitation(sp, v) => once(&mut s.excitation, *sp, v, "excitation", errors),
+            Item::Coordinates(sp, v) => once(&mut s.coordinates, *sp, v, "coordinates", cx),
+            Item::Parameters(sp, v) => once(&mut s.parameters, *sp, v, "parameters", cx),
+            Item::Excitation(sp, v) => once(&mut s.excitation, *sp, v, "excitation", cx),
             Item::Let(name, e) => s.lets.push((name, e)),
             Item::Energy(kind, sp, e) => {
                 if s.energies.insert(kind.keyword(), (*sp, e)).is_some() {
-                    errors.push(syn::Error::new(
-                        *sp,
-                        format!("`{}` is defined twice", kind.keyword()),
-                    ));
+                    cx.error(*sp, format!("`{}` is defined twice", kind.keyword()));
                 }
             }
             Item::Forces(sp, v) => {
                 if s.forces.replace((*sp, v)).is_some() {
-                    errors.push(syn::Error::new(*sp, "`forces` appears twice"));
+                    cx.error(*sp, "`forces` appears twice");
                 }
             }
             Item::Outputs(sp, v) => {
                 if s.outputs.replace((*sp, v)).is_some() {
-                    errors.push(syn::Error::new(*sp, "`outputs` appears twice"));
+                    cx.error(*sp, "`outputs` appears twice");
                 }
             }
         }
@@ -166,319 +199,337 @@ fn sections<'a>(def: &'a LagrangianDef, errors: &mut Errors) -> Sections<'a> {
     s
 }
 
-const RESERVED: &[&str] = &["t"];
-
-/// Checks declarations and derives the model.
-pub fn build(def: LagrangianDef) -> Result<Built, syn::Error> {
-    let mut errors = Errors::default();
-    let sec = sections(&def, &mut errors);
-    let empty: Vec<Decl> = Vec::new();
-    let coordinates = sec.coordinates.map_or(&empty, |c| c.1).clone();
-    let parameters = sec.parameters.map_or(&empty, |c| c.1).clone();
-    let excitation = sec.excitation.map_or(&empty, |c| c.1).clone();
+/// A model needs at least one coordinate and a kinetic energy.
+fn required_sections(def: &LagrangianDef, sec: &Sections, cx: &mut Ctxt) {
     match sec.coordinates {
-        None => errors.push(syn::Error::new(
+        None => cx.error(
             def.name.span(),
             "missing `coordinates { ... }`: a model needs at least one generalized coordinate",
-        )),
-        Some((sp, v)) if v.is_empty() => errors.push(syn::Error::new(
+        ),
+        Some((sp, v)) if v.is_empty() => cx.error(
             sp,
             "`coordinates` is empty: declare at least one generalized coordinate",
-        )),
+        ),
         _ => {}
     }
-    let kinetic = sec.energies.get("kinetic").copied();
-    if kinetic.is_none() {
-        errors.push(syn::Error::new(
+    if !sec.energies.contains_key("kinetic") {
+        cx.error(
             def.name.span(),
             "missing `kinetic = ...;`: the kinetic energy is required",
-        ));
+        );
     }
+}
 
-    // Names: unique, not reserved, no clash with operating-point names.
-    let mut seen: HashMap<String, (&'static str, Span)> = HashMap::new();
-    let mut declare = |name: &Ident, what: &'static str, errors: &mut Errors| {
+const RESERVED: &[&str] = &["t"];
+
+/// Every declared name with what it is (`coordinate`, `parameter`, ...).
+type Names = BTreeMap<String, (&'static str, Span)>;
+
+/// Names are unique, not reserved, not built-in functions, and do not clash with the
+/// operating-point names `q_0`; bounds and defaults are for parameters only.
+fn declared_names(sec: &Sections, cx: &mut Ctxt) -> Names {
+    let mut seen = Names::new();
+    let mut declare = |name: &Ident, what: &'static str, cx: &mut Ctxt| {
         let text = name.to_string();
         if RESERVED.contains(&text.as_str()) {
-            errors.push(syn::Error::new(
-                name.span(),
-                format!("`{text}` is reserved for time"),
-            ));
+            cx.error(name.span(), format!("`{text}` is reserved for time"));
         }
         if FUNCTIONS.iter().any(|(f, _)| *f == text) {
-            errors.push(syn::Error::new(
+            cx.error(
                 name.span(),
                 format!("`{text}` is a built-in function and cannot be declared"),
-            ));
+            );
         }
         if let Some((prev, _)) = seen.get(&text) {
-            errors.push(syn::Error::new(
+            cx.error(
                 name.span(),
                 format!("`{text}` is declared twice (already a {prev})"),
-            ));
+            );
         } else {
             seen.insert(text, (what, name.span()));
         }
     };
-    for d in &coordinates {
-        declare(&d.name, "coordinate", &mut errors);
-        if d.bound.is_some() {
-            errors.push(syn::Error::new(
-                d.name.span(),
-                "bounds such as `> 0` apply to parameters, not coordinates",
-            ));
-        }
-    }
-    for d in &parameters {
-        declare(&d.name, "parameter", &mut errors);
-    }
-    for d in &excitation {
-        declare(&d.name, "excitation channel", &mut errors);
-        if d.bound.is_some() {
-            errors.push(syn::Error::new(
-                d.name.span(),
-                "bounds such as `> 0` apply to parameters, not excitation channels",
-            ));
+    for (what, decls) in sec.decls() {
+        for d in decls {
+            declare(&d.name, what, cx);
+            if what == "parameter" {
+                continue;
+            }
+            let plural = if what == "coordinate" {
+                "coordinates"
+            } else {
+                "excitation channels"
+            };
+            if d.bound.is_some() {
+                cx.error(
+                    d.name.span(),
+                    format!("bounds such as `> 0` apply to parameters, not {plural}"),
+                );
+            }
+            if let Some(e) = &d.default {
+                cx.push(syn::Error::new_spanned(
+                    &e.tokens,
+                    format!("default values apply to parameters, not {plural}"),
+                ));
+            }
         }
     }
     for (name, _) in &sec.lets {
-        declare(name, "let binding", &mut errors);
+        declare(name, "let binding", cx);
     }
-    for d in coordinates.iter() {
+    for d in sec.decls()[0].1 {
         let op = format!("{}_0", d.name);
         if let Some((what, sp)) = seen.get(&op) {
-            errors.push(syn::Error::new(
+            cx.error(
                 *sp,
                 format!(
                     "`{op}` ({what}) clashes with the operating point of coordinate `{}`",
                     d.name
                 ),
+            );
+        }
+    }
+    seen
+}
+
+/// Interns a symbol per declaration (rank = position) and declares it in `scope`.
+fn declare_symbols(
+    pool: &mut Pool,
+    scope: &mut Scope,
+    decls: &[Decl],
+    make: fn(&str, u32) -> Symbol,
+) -> Vec<SymbolId> {
+    decls
+        .iter()
+        .enumerate()
+        .map(|(i, d)| {
+            let s = make(&d.name.to_string(), i as u32).with_latex(d.tex.clone());
+            scope.declare(s.clone());
+            pool.intern_symbol(s)
+        })
+        .collect()
+}
+
+/// Parses a scalar expression; a vector or matrix, or a parse error, is recorded.
+fn scalar(pool: &mut Pool, scope: &Scope, e: &Expr, what: &str, cx: &mut Ctxt) -> Option<Id> {
+    match parse_tokens(pool, scope, e.tokens.clone()) {
+        Ok(Value::Scalar(id)) => Some(id),
+        Ok(other) => {
+            cx.push(syn::Error::new_spanned(
+                &e.tokens,
+                format!("{what} must be a scalar, found a {}", other.kind_name()),
             ));
+            None
+        }
+        Err(err) => {
+            cx.push(err);
+            None
         }
     }
+}
 
-    // Symbols and scope.
-    let mut pool = Pool::new();
-    let mut scope = Scope::new();
-    let mut symbols = |decls: &[Decl], make: fn(&str, u32) -> Symbol, pool: &mut Pool| {
-        decls
-            .iter()
-            .enumerate()
-            .map(|(i, d)| {
-                let s = make(&d.name.to_string(), i as u32).with_latex(d.tex.clone());
-                scope.declare(s.clone());
-                pool.intern_symbol(s)
-            })
-            .collect::<Vec<_>>()
-    };
-    let coordinate_symbols = symbols(&coordinates, Symbol::coordinate, &mut pool);
-    let parameter_symbols = symbols(&parameters, Symbol::parameter, &mut pool);
-    let channel_symbols = symbols(&excitation, Symbol::excitation, &mut pool);
-    scope.declare(Symbol::time("t"));
-
-    for (name, e) in &sec.lets {
-        match parse_tokens(&mut pool, &scope, e.tokens.clone()) {
-            Ok(v) => scope.bind(&name.to_string(), v),
-            Err(err) => errors.push(err),
-        }
-    }
-    let scalar_expr = |e: &Expr, what: &str, pool: &mut Pool, errors: &mut Errors| -> Option<Id> {
-        match parse_tokens(pool, &scope, e.tokens.clone()) {
-            Ok(Value::Scalar(id)) => Some(id),
-            Ok(other) => {
-                errors.push(syn::Error::new_spanned(
+/// Each default is a finite constant satisfying its parameter's bound.
+fn defaults(pool: &mut Pool, scope: &Scope, parameters: &[Decl], cx: &mut Ctxt) -> Vec<Option<f64>> {
+    parameters
+        .iter()
+        .map(|d| {
+            let e = d.default.as_ref()?;
+            let name = &d.name;
+            let id = scalar(pool, scope, e, &format!("the default of `{name}`"), cx)?;
+            if let Some(&s) = pool.free_symbols(id).first() {
+                cx.push(syn::Error::new_spanned(
                     &e.tokens,
-                    format!("{what} must be a scalar, found a {}", other.kind_name()),
+                    format!(
+                        "the default of `{name}` must be a constant, but it reads `{}`: \
+                         write a number or an expression of numbers",
+                        pool.symbol(s).source()
+                    ),
                 ));
-                None
+                return None;
             }
-            Err(err) => {
-                errors.push(err);
-                None
-            }
-        }
-    };
-    let energy = |key: &str, pool: &mut Pool, errors: &mut Errors| {
-        sec.energies
-            .get(key)
-            .and_then(|(_, e)| scalar_expr(e, &format!("the `{key}` energy"), pool, errors))
-    };
-    let kinetic_id = energy("kinetic", &mut pool, &mut errors);
-    let potential_id = energy("potential", &mut pool, &mut errors);
-    let dissipation_id = energy("dissipation", &mut pool, &mut errors);
-
-    let mut forces = Vec::new();
-    if let Some((_, list)) = sec.forces {
-        let mut by_coord: HashMap<String, Id> = HashMap::new();
-        for (q, e) in list {
-            let name = q.to_string();
-            match seen.get(&name) {
-                Some(("coordinate", _)) => {}
-                Some((what, _)) => errors.push(syn::Error::new(
-                    q.span(),
-                    format!("`{name}` is a {what}, not a coordinate: generalized forces are given per coordinate"),
-                )),
-                None => errors.push(syn::Error::new(
-                    q.span(),
-                    format!("unknown coordinate `{name}`"),
-                )),
-            }
-            if let Some(id) = scalar_expr(e, "a generalized force", &mut pool, &mut errors) {
-                if by_coord.insert(name.clone(), id).is_some() {
-                    errors.push(syn::Error::new(
-                        q.span(),
-                        format!("force on `{name}` given twice"),
+            let value = match pool.eval(id, &Env::new()) {
+                Ok(v) if v.is_finite() => v,
+                _ => {
+                    cx.push(syn::Error::new_spanned(
+                        &e.tokens,
+                        format!("the default of `{name}` is not a finite number"),
                     ));
-                }
-            }
-        }
-        for d in &coordinates {
-            let f = by_coord
-                .get(&d.name.to_string())
-                .copied()
-                .unwrap_or(pool.zero());
-            forces.push(f);
-        }
-    }
-
-    // Outputs: positions only; their derivatives are taken here.
-    let mut outputs = Vec::new();
-    if let Some((_, list)) = sec.outputs {
-        let mut names: HashMap<String, Span> = HashMap::new();
-        for o in list {
-            let name = o.name.to_string();
-            if names.insert(name.clone(), o.name.span()).is_some() {
-                errors.push(syn::Error::new(
-                    o.name.span(),
-                    format!("output `{name}` is defined twice"),
-                ));
-            }
-            let value = match parse_tokens(&mut pool, &scope, o.value.tokens.clone()) {
-                Ok(v) => v,
-                Err(e) => {
-                    errors.push(e);
-                    continue;
+                    return None;
                 }
             };
-            let comps: Vec<(String, Id)> = match value {
-                Value::Scalar(id) => vec![(name.clone(), id)],
-                Value::Vector(v) => ["x", "y", "z"]
+            let violated = match d.bound {
+                Some(Bound::Positive) if value <= 0.0 => Some("> 0"),
+                Some(Bound::NonNegative) if value < 0.0 => Some(">= 0"),
+                _ => None,
+            };
+            if let Some(bound) = violated {
+                cx.push(syn::Error::new_spanned(
+                    &e.tokens,
+                    format!("the default {value} of `{name}` violates its bound `{bound}`"),
+                ));
+                return None;
+            }
+            Some(value)
+        })
+        .collect()
+}
+
+/// Generalized forces per coordinate (zero where none is given), or none at all.
+fn forces(
+    pool: &mut Pool,
+    scope: &Scope,
+    sec: &Sections,
+    names: &Names,
+    cx: &mut Ctxt,
+) -> Vec<Id> {
+    let Some((_, list)) = sec.forces else {
+        return Vec::new();
+    };
+    let mut by_coord: BTreeMap<String, Id> = BTreeMap::new();
+    for (q, e) in list {
+        let name = q.to_string();
+        match names.get(&name) {
+            Some(("coordinate", _)) => {}
+            Some((what, _)) => cx.error(
+                q.span(),
+                format!(
+                    "`{name}` is a {what}, not a coordinate: generalized forces are given per \
+                     coordinate"
+                ),
+            ),
+            None => cx.error(q.span(), format!("unknown coordinate `{name}`")),
+        }
+        if let Some(id) = scalar(pool, scope, e, "a generalized force", cx) {
+            if by_coord.insert(name.clone(), id).is_some() {
+                cx.error(q.span(), format!("force on `{name}` given twice"));
+            }
+        }
+    }
+    sec.decls()[0]
+        .1
+        .iter()
+        .map(|d| {
+            by_coord
+                .get(&d.name.to_string())
+                .copied()
+                .unwrap_or(pool.zero())
+        })
+        .collect()
+}
+
+/// Outputs: unique names, scalars or vectors, functions of positions only.
+fn outputs(pool: &mut Pool, scope: &Scope, sec: &Sections, cx: &mut Ctxt) -> Vec<OutputExpr> {
+    let Some((_, list)) = sec.outputs else {
+        return Vec::new();
+    };
+    let mut names: BTreeMap<String, Span> = BTreeMap::new();
+    let mut outputs = Vec::new();
+    for o in list {
+        let name = o.name.to_string();
+        if names.insert(name.clone(), o.name.span()).is_some() {
+            cx.error(o.name.span(), format!("output `{name}` is defined twice"));
+        }
+        let components: Vec<(String, Id)> =
+            match parse_tokens(pool, scope, o.value.tokens.clone()) {
+                Ok(Value::Scalar(id)) => vec![(name.clone(), id)],
+                Ok(Value::Vector(v)) => ["x", "y", "z"]
                     .iter()
                     .zip(v)
                     .map(|(c, id)| (format!("{name}.{c}"), id))
                     .collect(),
-                Value::Matrix(_) => {
-                    errors.push(syn::Error::new_spanned(
+                Ok(Value::Matrix(_)) => {
+                    cx.push(syn::Error::new_spanned(
                         &o.value.tokens,
                         "an output must be a scalar or a vector, found a matrix",
                     ));
                     continue;
                 }
+                Err(e) => {
+                    cx.push(e);
+                    continue;
+                }
             };
-            let moving = comps.iter().any(|&(_, id)| {
-                pool.any_symbol(id, &mut |s| {
-                    let sym = pool.symbol(s);
-                    sym.kind == SymbolKind::Coordinate && sym.order > 0
-                })
-            });
-            if moving {
-                errors.push(syn::Error::new_spanned(
-                    &o.value.tokens,
-                    "an output is a function of positions (coordinates, excitation, parameters); \
-                     its velocity and acceleration are derived from it",
-                ));
-                continue;
-            }
-            let docs = docs_of(&o.attrs);
-            for (cname, id) in comps {
-                let v = pool.simplify(id);
-                let d1 = pool.dt(v);
-                let d1 = pool.simplify(d1);
-                let d2 = pool.dt(d1);
-                let d2 = pool.simplify(d2);
-                outputs.push(OutputChannel {
-                    name: cname,
-                    docs: docs.clone(),
-                    value: [v, d1, d2],
-                });
-            }
+        let moving = components.iter().any(|&(_, id)| {
+            pool.any_symbol(id, &mut |s| {
+                let sym = pool.symbol(s);
+                sym.kind == SymbolKind::Coordinate && sym.order > 0
+            })
+        });
+        if moving {
+            cx.push(syn::Error::new_spanned(
+                &o.value.tokens,
+                "an output is a function of positions (coordinates, excitation, parameters); \
+                 its velocity and acceleration are derived from it",
+            ));
+            continue;
+        }
+        outputs.push(OutputExpr {
+            docs: doc_lines(&o.attrs),
+            components,
+        });
+    }
+    outputs
+}
+
+/// Checks a definition: declarations, names, and every expression parsed against them.
+pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
+    let mut cx = Ctxt::default();
+    let sec = sections(&def, &mut cx);
+    required_sections(&def, &sec, &mut cx);
+    let names = declared_names(&sec, &mut cx);
+    let [(_, coordinates), (_, parameters), (_, excitation)] = sec.decls();
+
+    let mut pool = Pool::new();
+    let mut scope = Scope::new();
+    let coordinate_symbols =
+        declare_symbols(&mut pool, &mut scope, coordinates, Symbol::coordinate);
+    let parameter_symbols = declare_symbols(&mut pool, &mut scope, parameters, Symbol::parameter);
+    let channel_symbols = declare_symbols(&mut pool, &mut scope, excitation, Symbol::excitation);
+    scope.declare(Symbol::time("t"));
+
+    let defaults = defaults(&mut pool, &scope, parameters, &mut cx);
+    for (name, e) in &sec.lets {
+        match parse_tokens(&mut pool, &scope, e.tokens.clone()) {
+            Ok(v) => scope.bind(&name.to_string(), v),
+            Err(err) => cx.push(err),
         }
     }
+    let energy = |key: &str, pool: &mut Pool, cx: &mut Ctxt| {
+        let (_, e) = sec.energies.get(key)?;
+        scalar(pool, &scope, e, &format!("the `{key}` energy"), cx)
+    };
+    let kinetic = energy("kinetic", &mut pool, &mut cx);
+    let potential = energy("potential", &mut pool, &mut cx);
+    let dissipation = energy("dissipation", &mut pool, &mut cx);
+    let forces = forces(&mut pool, &scope, &sec, &names, &mut cx);
+    let outputs = outputs(&mut pool, &scope, &sec, &mut cx);
 
-    let (Some(kinetic_id), false) = (kinetic_id, errors.any()) else {
-        errors.finish()?;
-        unreachable!("errors were recorded or the kinetic energy exists");
+    let (Some(kinetic), false) = (kinetic, cx.any()) else {
+        cx.finish()?;
+        // Unreachable: without errors the kinetic energy was parsed.
+        return Err(syn::Error::new(def.name.span(), "missing kinetic energy"));
     };
-    let kinetic_span = kinetic.map(|k| k.1.span).unwrap_or(def.name.span());
-    let kinetic_tokens = kinetic.map(|k| k.1.tokens.clone()).unwrap_or_default();
-    let tokens_of = |key: &str| {
-        sec.energies
-            .get(key)
-            .map(|k| k.1.tokens.clone())
-            .unwrap_or_else(|| kinetic_tokens.clone())
+    let kinetic_tokens = sec.tokens_of("kinetic").unwrap_or_default();
+    let energy_tokens = EnergyTokens {
+        potential: sec
+            .tokens_of("potential")
+            .unwrap_or_else(|| kinetic_tokens.clone()),
+        dissipation: sec
+            .tokens_of("dissipation")
+            .unwrap_or_else(|| kinetic_tokens.clone()),
+        kinetic: kinetic_tokens,
     };
+    let kinetic_span = sec.energies.get("kinetic").map_or(def.name.span(), |k| k.1.span);
     let system = MechanicalSystem {
         coordinates: coordinate_symbols.clone(),
-        kinetic: kinetic_id,
-        potential: potential_id.unwrap_or(pool.zero()),
-        dissipation: dissipation_id,
+        kinetic,
+        potential: potential.unwrap_or(pool.zero()),
+        dissipation,
         forces,
     };
-    let derived = match pipeline::run(&mut pool, &system, &channel_symbols) {
-        Ok(d) => d,
-        Err(e) => {
-            let tokens = match &e {
-                DeriveError::Forbidden { energy, .. } => match *energy {
-                    "potential energy" => tokens_of("potential"),
-                    "dissipation function" => tokens_of("dissipation"),
-                    _ => kinetic_tokens.clone(),
-                },
-                _ => kinetic_tokens.clone(),
-            };
-            return Err(syn::Error::new_spanned(tokens, e.to_string()));
-        }
-    };
-    // The generated `mass_matrix(p, q)` has no base-motion input: a mass matrix that depends on
-    // the excitation or on time is reported rather than emitted as code that cannot compile.
-    for row in &derived.equations.mass {
-        for &m in row {
-            let mut bad = None;
-            pool.any_symbol(m, &mut |s| {
-                let sym = pool.symbol(s);
-                if matches!(sym.kind, SymbolKind::Excitation | SymbolKind::Time) {
-                    bad = Some(sym.source());
-                }
-                false
-            });
-            if let Some(b) = bad {
-                return Err(syn::Error::new_spanned(
-                    &kinetic_tokens,
-                    format!(
-                        "the mass matrix depends on `{b}`: the kinetic energy's quadratic part in \
-                         the velocities must not depend on the excitation or on time"
-                    ),
-                ));
-            }
-        }
-    }
-    // Excitation derivatives beyond acceleration have no input in the generated code.
-    for &r in &derived.equations.residual {
-        let mut bad = None;
-        pool.any_symbol(r, &mut |s| {
-            let sym = pool.symbol(s);
-            if sym.kind == SymbolKind::Excitation && sym.order > 2 {
-                bad = Some(sym.source());
-            }
-            false
-        });
-        if let Some(b) = bad {
-            return Err(syn::Error::new_spanned(
-                &kinetic_tokens,
-                format!("the equations contain `{b}`: only the position, velocity and acceleration of an excitation channel are inputs"),
-            ));
-        }
-    }
-    Ok(Built {
+    let (coordinates, parameters, excitation) =
+        (coordinates.to_vec(), parameters.to_vec(), excitation.to_vec());
+    Ok(Checked {
         pool,
         def,
         coordinates,
@@ -487,9 +538,74 @@ pub fn build(def: LagrangianDef) -> Result<Built, syn::Error> {
         coordinate_symbols,
         parameter_symbols,
         channel_symbols,
+        defaults,
         system,
-        derived,
         outputs,
+        energy_tokens,
         kinetic_span,
     })
+}
+
+/// A derivation error, pointed at the energy it comes from.
+pub fn derivation_error(tokens: &EnergyTokens, e: &DeriveError) -> syn::Error {
+    let at = match e {
+        DeriveError::Forbidden { energy, .. } => match *energy {
+            "potential energy" => &tokens.potential,
+            "dissipation function" => &tokens.dissipation,
+            _ => &tokens.kinetic,
+        },
+        _ => &tokens.kinetic,
+    };
+    syn::Error::new_spanned(at, e.to_string())
+}
+
+/// A symbol of `id` that `bad` selects, by its source name.
+fn first_symbol(pool: &Pool, id: Id, bad: impl Fn(&Symbol) -> bool) -> Option<String> {
+    let mut found = None;
+    pool.any_symbol(id, &mut |s| {
+        let sym = pool.symbol(s);
+        // The last one visited, as the messages have always named.
+        if bad(sym) {
+            found = Some(sym.source());
+        }
+        false
+    });
+    found
+}
+
+/// Rules on the derived equations, which the generated functions' signatures rely on: the
+/// generated `mass_matrix(p, q)` has no base-motion input, so a mass matrix that depends on the
+/// excitation or on time is reported rather than emitted as code that cannot compile; and only
+/// the position, velocity and acceleration of an excitation channel are inputs.
+pub fn derived_equations(
+    pool: &Pool,
+    tokens: &EnergyTokens,
+    derived: &Derived,
+) -> Result<(), syn::Error> {
+    let eq = &derived.equations;
+    for &m in eq.mass.iter().flatten() {
+        let time_or_base = |s: &Symbol| matches!(s.kind, SymbolKind::Excitation | SymbolKind::Time);
+        if let Some(b) = first_symbol(pool, m, time_or_base) {
+            return Err(syn::Error::new_spanned(
+                &tokens.kinetic,
+                format!(
+                    "the mass matrix depends on `{b}`: the kinetic energy's quadratic part in \
+                     the velocities must not depend on the excitation or on time"
+                ),
+            ));
+        }
+    }
+    for &r in &eq.residual {
+        let jerk = |s: &Symbol| s.kind == SymbolKind::Excitation && s.order > 2;
+        if let Some(b) = first_symbol(pool, r, jerk) {
+            return Err(syn::Error::new_spanned(
+                &tokens.kinetic,
+                format!(
+                    "the equations contain `{b}`: only the position, velocity and acceleration \
+                     of an excitation channel are inputs"
+                ),
+            ));
+        }
+    }
+    Ok(())
 }

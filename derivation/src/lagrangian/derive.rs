@@ -1,0 +1,351 @@
+//! Derive: from a checked definition, the outputs' time derivatives, Lagrange's equations with
+//! their split and linearization ([`crate::pipeline`]), and the straight-line programs of every
+//! generated function, each with its operation count. Nothing here produces Rust tokens; the
+//! emitter ([`super::emit`]) only turns these programs into code.
+
+use std::collections::HashMap;
+
+use proc_macro2::Span;
+
+use super::ast::{Decl, LagrangianDef};
+use super::check::{self, Checked};
+use crate::codegen::{self, CompileOptions, Program};
+use crate::expr::{Id, Pool, SymbolId};
+use crate::lagrange::{self, MechanicalSystem};
+use crate::pipeline::{self, Derived};
+use crate::symbol::SymbolKind;
+
+/// A scalar output channel: one component of a named output.
+#[derive(Debug, Clone)]
+pub struct OutputChannel {
+    /// `head_position.x` style name (`name` alone for a scalar output).
+    pub name: String,
+    /// The output's doc comment lines.
+    pub docs: Vec<String>,
+    /// Value, first and second time derivative.
+    pub value: [Id; 3],
+}
+
+/// Where an input symbol of a generated function is read from.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Input {
+    /// The parameter of that index (`p.<name>`).
+    Parameter(usize),
+    /// Coordinate `i`'s derivative of order 0, 1 or 2 (`q[i]`, `qd[i]`, `qdd[i]`).
+    Coordinate(usize, u8),
+    /// Coordinate `i`'s operating point (`q0[i]`).
+    OperatingPoint(usize),
+    /// Channel `c`'s position, velocity or acceleration (`base.position[c]`, ...).
+    Channel(usize, u8),
+    /// Time (`base.time`).
+    Time,
+}
+
+/// A straight-line program with its operation count.
+#[derive(Debug, Clone)]
+pub struct Compiled {
+    /// The program.
+    pub program: Program,
+    /// Its operation count ([`Program::op_count`]).
+    pub ops: usize,
+}
+
+/// The programs of the generated functions. Output names say where each value goes
+/// (`M_i_j`, `rest_i`, `m0_i_j`, ...); the emitter relies on their order only.
+#[derive(Debug, Clone)]
+pub struct Programs {
+    /// Upper triangle of the mass matrix, row by row: `mass_matrix`.
+    pub mass: Compiled,
+    /// The mass matrix's upper triangle, then `rest_i`: `mass_matrix_and_rest`.
+    pub mass_and_rest: Compiled,
+    /// `T`, `V`, `D`: `energy`.
+    pub energy: Compiled,
+    /// `M0`, `C0`, `K0` (n x n each), `B0` (n x c), row-major, then `r0`: `linearize`.
+    pub linear: Compiled,
+    /// Per output channel its value, rate and acceleration: `outputs`.
+    pub outputs: Compiled,
+    /// Per output channel: `value0`, then per coordinate `p_q`, `a_qdd`, `a_qd`, `a_q`, then
+    /// per channel `p_base`, `a_base`: `linearize_outputs`.
+    pub output_linear: Compiled,
+}
+
+/// A checked and derived model: everything the emitter needs.
+#[derive(Debug, Clone)]
+pub struct Built {
+    /// The pool holding every expression.
+    pub pool: Pool,
+    /// The parsed definition.
+    pub def: LagrangianDef,
+    /// Declared coordinates.
+    pub coordinates: Vec<Decl>,
+    /// Declared parameters.
+    pub parameters: Vec<Decl>,
+    /// Declared excitation channels.
+    pub excitation: Vec<Decl>,
+    /// Coordinate symbols, in declaration order.
+    pub coordinate_symbols: Vec<SymbolId>,
+    /// Parameter symbols, in declaration order.
+    pub parameter_symbols: Vec<SymbolId>,
+    /// Channel symbols, in declaration order.
+    pub channel_symbols: Vec<SymbolId>,
+    /// Each parameter's default value, if it has one (see [`Checked::defaults`]).
+    pub defaults: Vec<Option<f64>>,
+    /// The energies.
+    pub system: MechanicalSystem,
+    /// Equations, linearization and the mass/forcing program.
+    pub derived: Derived,
+    /// Scalar output channels.
+    pub outputs: Vec<OutputChannel>,
+    /// Every symbol the generated functions read, and where from.
+    pub inputs: Vec<(SymbolId, Input)>,
+    /// The programs of the generated functions.
+    pub programs: Programs,
+    /// Span of the kinetic energy (for errors found late).
+    pub kinetic_span: Span,
+}
+
+/// Derives a checked model: outputs' derivatives, equations, linearization, programs.
+pub fn derive(checked: Checked) -> Result<Built, syn::Error> {
+    let Checked {
+        mut pool,
+        def,
+        coordinates,
+        parameters,
+        excitation,
+        coordinate_symbols,
+        parameter_symbols,
+        channel_symbols,
+        defaults,
+        system,
+        outputs,
+        energy_tokens,
+        kinetic_span,
+    } = checked;
+    let outputs = output_channels(&mut pool, &outputs);
+    let derived = pipeline::run(&mut pool, &system, &channel_symbols)
+        .map_err(|e| check::derivation_error(&energy_tokens, &e))?;
+    check::derived_equations(&pool, &energy_tokens, &derived)?;
+    let inputs = inputs(
+        &mut pool,
+        &parameter_symbols,
+        &coordinate_symbols,
+        &channel_symbols,
+    );
+    let programs = programs(
+        &mut pool,
+        &derived,
+        &outputs,
+        &coordinate_symbols,
+        &channel_symbols,
+    );
+    Ok(Built {
+        pool,
+        def,
+        coordinates,
+        parameters,
+        excitation,
+        coordinate_symbols,
+        parameter_symbols,
+        channel_symbols,
+        defaults,
+        system,
+        derived,
+        outputs,
+        inputs,
+        programs,
+        kinetic_span,
+    })
+}
+
+/// Each output component with its first and second time derivative, simplified.
+fn output_channels(pool: &mut Pool, outputs: &[check::OutputExpr]) -> Vec<OutputChannel> {
+    let mut channels = Vec::new();
+    for o in outputs {
+        for (name, id) in &o.components {
+            let v = pool.simplify(*id);
+            let d1 = pool.dt(v);
+            let d1 = pool.simplify(d1);
+            let d2 = pool.dt(d1);
+            let d2 = pool.simplify(d2);
+            channels.push(OutputChannel {
+                name: name.clone(),
+                docs: o.docs.clone(),
+                value: [v, d1, d2],
+            });
+        }
+    }
+    channels
+}
+
+/// The symbols the generated functions may read.
+fn inputs(
+    pool: &mut Pool,
+    parameters: &[SymbolId],
+    coordinates: &[SymbolId],
+    channels: &[SymbolId],
+) -> Vec<(SymbolId, Input)> {
+    let mut map: Vec<(SymbolId, Input)> = parameters
+        .iter()
+        .enumerate()
+        .map(|(i, &s)| (s, Input::Parameter(i)))
+        .collect();
+    for (i, &s) in coordinates.iter().enumerate() {
+        for k in 0..=2u8 {
+            let d = pool.differentiated_symbol(s, k);
+            map.push((d, Input::Coordinate(i, k)));
+        }
+        let op = pool.symbol(s).operating_point();
+        let op = pool.intern_symbol(op);
+        map.push((op, Input::OperatingPoint(i)));
+    }
+    for (c, &s) in channels.iter().enumerate() {
+        for k in 0..=2u8 {
+            let d = pool.differentiated_symbol(s, k);
+            map.push((d, Input::Channel(c, k)));
+        }
+    }
+    if let Some(t) = pool.find_symbol("t", SymbolKind::Time, 0) {
+        map.push((t, Input::Time));
+    }
+    map
+}
+
+fn compile(pool: &mut Pool, outs: &[(String, Id)]) -> Compiled {
+    let program = codegen::compile(pool, outs, CompileOptions::default());
+    let ops = program.op_count(pool);
+    Compiled { program, ops }
+}
+
+/// The programs of every generated function.
+fn programs(
+    pool: &mut Pool,
+    derived: &Derived,
+    outputs: &[OutputChannel],
+    coordinates: &[SymbolId],
+    channels: &[SymbolId],
+) -> Programs {
+    let eq = &derived.equations;
+    let n = coordinates.len();
+    let mut mass_outs = Vec::new();
+    for i in 0..n {
+        for j in i..n {
+            mass_outs.push((format!("M_{i}_{j}"), eq.mass[i][j]));
+        }
+    }
+    let mass = compile(pool, &mass_outs);
+    let rest = lagrange::rest_of_residual(pool, eq);
+    let mut rest_outs = mass_outs;
+    rest_outs.extend(
+        rest.iter()
+            .enumerate()
+            .map(|(i, &r)| (format!("rest_{i}"), r)),
+    );
+    let mass_and_rest = compile(pool, &rest_outs);
+    let energy = compile(
+        pool,
+        &[
+            ("T".into(), eq.kinetic),
+            ("V".into(), eq.potential),
+            ("D".into(), eq.dissipation),
+        ],
+    );
+    let linear = compile(pool, &linearization_outputs(derived));
+    let mut value_outs = Vec::new();
+    for (idx, o) in outputs.iter().enumerate() {
+        for (d, &e) in o.value.iter().enumerate() {
+            value_outs.push((format!("o_{idx}_{d}"), e));
+        }
+    }
+    let outputs_prog = compile(pool, &value_outs);
+    let output_linear = output_linearization(pool, derived, outputs, coordinates, channels);
+    let output_linear = compile(pool, &output_linear);
+    Programs {
+        mass,
+        mass_and_rest,
+        energy,
+        linear,
+        outputs: outputs_prog,
+        output_linear,
+    }
+}
+
+/// `M0`, `C0`, `K0`, `B0` row-major, then `r0`.
+fn linearization_outputs(derived: &Derived) -> Vec<(String, Id)> {
+    let lin = &derived.linear;
+    let mut outs = Vec::new();
+    for (name, matrix) in [("m0", &lin.m0), ("c0", &lin.c0), ("k0", &lin.k0), ("b0", &lin.b0)] {
+        for (i, row) in matrix.iter().enumerate() {
+            for (j, &e) in row.iter().enumerate() {
+                outs.push((format!("{name}_{i}_{j}"), e));
+            }
+        }
+    }
+    for (i, &r) in lin.r0.iter().enumerate() {
+        outs.push((format!("r0_{i}"), r));
+    }
+    outs
+}
+
+/// The substitution to the operating point with the base at rest: `q = q0`, every velocity,
+/// acceleration and excitation zero.
+fn at_operating_point(
+    pool: &mut Pool,
+    derived: &Derived,
+    coordinates: &[SymbolId],
+    channels: &[SymbolId],
+) -> HashMap<SymbolId, Id> {
+    let zero = pool.zero();
+    let mut map = HashMap::new();
+    for (i, &q) in coordinates.iter().enumerate() {
+        let op = pool.sym(derived.linear.operating_point[i]);
+        map.insert(q, op);
+        for k in 1..=2 {
+            let d = pool.differentiated_symbol(q, k);
+            map.insert(d, zero);
+        }
+    }
+    for &c in channels {
+        for k in 0..=2 {
+            let d = pool.differentiated_symbol(c, k);
+            map.insert(d, zero);
+        }
+    }
+    map
+}
+
+/// Jacobians of the outputs' values and accelerations at the operating point, in the order
+/// [`Programs::output_linear`] documents.
+fn output_linearization(
+    pool: &mut Pool,
+    derived: &Derived,
+    outputs: &[OutputChannel],
+    coordinates: &[SymbolId],
+    channels: &[SymbolId],
+) -> Vec<(String, Id)> {
+    let at_op = at_operating_point(pool, derived, coordinates, channels);
+    let jac = |pool: &mut Pool, e: Id, s: SymbolId| {
+        let d = pool.diff(e, s);
+        let d = pool.substitute(d, &at_op);
+        pool.simplify(d)
+    };
+    let mut outs = Vec::new();
+    for (idx, o) in outputs.iter().enumerate() {
+        let [v, _, a] = o.value;
+        let v0 = pool.substitute(v, &at_op);
+        outs.push((format!("v0_{idx}"), pool.simplify(v0)));
+        for (j, &q) in coordinates.iter().enumerate() {
+            let qd = pool.differentiated_symbol(q, 1);
+            let qdd = pool.differentiated_symbol(q, 2);
+            outs.push((format!("pq_{idx}_{j}"), jac(pool, v, q)));
+            outs.push((format!("aqdd_{idx}_{j}"), jac(pool, a, qdd)));
+            outs.push((format!("aqd_{idx}_{j}"), jac(pool, a, qd)));
+            outs.push((format!("aq_{idx}_{j}"), jac(pool, a, q)));
+        }
+        for (j, &ch) in channels.iter().enumerate() {
+            outs.push((format!("pb_{idx}_{j}"), jac(pool, v, ch)));
+            let chdd = pool.differentiated_symbol(ch, 2);
+            outs.push((format!("ab_{idx}_{j}"), jac(pool, a, chdd)));
+        }
+    }
+    outs
+}
