@@ -1,8 +1,10 @@
 //! The parameter struct `<Name>Parameters` and its `::model::ParameterSet` implementation
-//! (names, units, lookup by name, validation of the declared bounds).
+//! (names, units, lookup by name, validation of the declared bounds), and `<Name>Required`:
+//! the parameters without a default value, from which `<Name>Parameters` is built with the
+//! defaults filled in.
 
-use proc_macro2::{Ident, TokenStream};
-use quote::quote;
+use proc_macro2::{Ident, Literal, TokenStream};
+use quote::{format_ident, quote};
 
 use super::super::ast::{Bound, Decl};
 use super::super::check::doc_lines;
@@ -67,8 +69,17 @@ pub fn items(cx: &Context, b: &Built) -> TokenStream {
     let indices: Vec<usize> = (0..fields.len()).collect();
     let checks: Vec<TokenStream> = b.parameters.iter().map(check).collect();
     let pdoc = format!(" Parameters of [`{name}`], one `f64` per declared parameter (SI units unless the declaration says otherwise).");
+    let rname = format_ident!("{}Required", name);
+    let pdoc_construct = format!(
+        " Code outside the model should construct it as `{rname} {{ .. }}.into()` (or \
+         [`{pname}::from_required`]), which fills in the declared defaults: adding a parameter \
+         with a default then breaks no code."
+    );
+    let required = required(cx, b, &rname);
     quote! {
         #[doc = #pdoc]
+        #[doc = ""]
+        #[doc = #pdoc_construct]
         #[derive(Debug, Clone, Copy, PartialEq, Default)]
         #vis struct #pname {
             #( #field_docs pub #fields: f64, )*
@@ -94,6 +105,69 @@ pub fn items(cx: &Context, b: &Built) -> TokenStream {
             fn validate(&self) -> ::core::result::Result<(), ::model::ModelError> {
                 #( #checks )*
                 ::core::result::Result::Ok(())
+            }
+        }
+
+        #required
+    }
+}
+
+/// A float literal; a negative value is a negated literal, since literals carry no sign.
+fn float(v: f64) -> TokenStream {
+    let lit = Literal::f64_unsuffixed(v.abs());
+    if v < 0.0 {
+        quote!(-#lit)
+    } else {
+        quote!(#lit)
+    }
+}
+
+/// `<Name>Required`, `From<<Name>Required> for <Name>Parameters`, `from_required` and the
+/// list of defaults.
+fn required(cx: &Context, b: &Built, rname: &Ident) -> TokenStream {
+    let (vis, name, pname) = (&cx.vis, &cx.name, &cx.parameters);
+    let with_default = |want: bool| {
+        b.parameters
+            .iter()
+            .zip(&b.defaults)
+            .filter(move |(_, d)| d.is_some() == want)
+    };
+    let fields: Vec<&Ident> = with_default(false).map(|(d, _)| &d.name).collect();
+    let docs: Vec<TokenStream> = with_default(false).map(|(d, _)| field_docs(d)).collect();
+    let defaulted: Vec<&Ident> = with_default(true).map(|(d, _)| &d.name).collect();
+    let names: Vec<String> = defaulted.iter().map(|f| f.to_string()).collect();
+    let values: Vec<TokenStream> = with_default(true)
+        .map(|(_, v)| float(v.unwrap_or_default()))
+        .collect();
+    let rdoc = format!(
+        " The parameters of [`{name}`] that have no default value. Construct [`{pname}`] as \
+         `{rname} {{ .. }}.into()`: the declared defaults fill in the rest, so adding a \
+         parameter with a default breaks no code that builds parameters this way."
+    );
+    quote! {
+        #[doc = #rdoc]
+        #[derive(Debug, Clone, Copy, PartialEq, Default)]
+        #vis struct #rname {
+            #( #docs pub #fields: f64, )*
+        }
+
+        #[automatically_derived]
+        impl ::core::convert::From<#rname> for #pname {
+            fn from(required: #rname) -> Self {
+                let #rname { #( #fields ),* } = required;
+                #pname { #( #fields, )* #( #defaulted: #values, )* }
+            }
+        }
+
+        impl #pname {
+            /// The declared default values, `(name, value)`, in declaration order; the
+            /// parameters not listed are required.
+            pub const DEFAULTS: &'static [(&'static str, f64)] = &[#( (#names, #values) ),*];
+
+            /// The parameters from the required ones, every other one at its declared default
+            /// (the same as `required.into()`).
+            pub fn from_required(required: #rname) -> Self {
+                ::core::convert::From::from(required)
             }
         }
     }
