@@ -1,25 +1,23 @@
 //! Benchmarks of the derivation pipeline (derive + split + linearize + CSE) for the thesis's
-//! 4-DOF model and the spherical chain with N = 1..8 links; each iteration starts from a fresh
-//! pool so no memo table is reused.
+//! 4-DOF model (from `model/src/models/head_neck4.rs`, the source the macro expands) and the
+//! spherical chain with N = 1..8 links; each iteration starts from a fresh pool so no memo
+//! table is reused.
 
 use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use derivation::{pipeline, systems, Pool};
+use derivation::lagrangian::check::Checked;
+use derivation::lagrangian::source;
+use derivation::{pipeline, systems};
 use std::hint::black_box;
 use std::time::Duration;
 
-fn thesis_pipeline() -> usize {
-    let mut pool = Pool::new();
-    let built = systems::thesis_head_neck(&mut pool);
-    let ch = pipeline::xyz_channels(&pool);
-    let d = pipeline::run(&mut pool, &built.system, &ch).unwrap();
-    d.mass_and_forcing.temporaries.len()
+const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");
+
+fn head_neck4() -> Checked {
+    source::check(HEAD_NECK4, "HeadNeck4").unwrap()
 }
 
-fn chain_pipeline(n: usize) -> usize {
-    let mut pool = Pool::new();
-    let built = systems::spherical_chain(&mut pool, n);
-    let ch = pipeline::xyz_channels(&pool);
-    let d = pipeline::run(&mut pool, &built.system, &ch).unwrap();
+fn all_stages(mut c: Checked) -> usize {
+    let d = pipeline::run(&mut c.pool, &c.system, &c.channel_symbols).unwrap();
     d.mass_and_forcing.temporaries.len()
 }
 
@@ -27,22 +25,20 @@ fn stages(c: &mut Criterion) {
     let mut g = c.benchmark_group("thesis_stages");
     g.bench_function("build_energies", |b| {
         b.iter(|| {
-            let mut pool = Pool::new();
-            black_box(systems::thesis_head_neck(&mut pool).system.kinetic)
+            black_box(head_neck4().system.kinetic)
         })
     });
     g.bench_function("build_and_derive", |b| {
         b.iter(|| {
-            let mut pool = Pool::new();
-            let built = systems::thesis_head_neck(&mut pool);
+            let mut c = head_neck4();
             black_box(
-                derivation::lagrange::derive(&mut pool, &built.system)
+                derivation::lagrange::derive(&mut c.pool, &c.system)
                     .unwrap()
                     .residual[0],
             )
         })
     });
-    g.bench_function("all_stages", |b| b.iter(|| black_box(thesis_pipeline())));
+    g.bench_function("all_stages", |b| b.iter(|| black_box(all_stages(head_neck4()))));
     g.finish();
 }
 
@@ -55,7 +51,7 @@ fn chains(c: &mut Criterion) {
             g.measurement_time(Duration::from_secs(3));
         }
         g.bench_with_input(BenchmarkId::from_parameter(n), &n, |b, &n| {
-            b.iter(|| black_box(chain_pipeline(n)))
+            b.iter(|| black_box(all_stages(systems::spherical_chain(n).unwrap())))
         });
     }
     g.finish();

@@ -1,14 +1,24 @@
 //! Derives the thesis's 4-DOF head-neck equations (Hayes 1988, Appendix A kinematics and
 //! Table 2 energies) and prints them in the layout of Tables 3 and 4, as plain text and LaTeX.
+//! The model is the `HeadNeck4` definition of `model/src/models/head_neck4.rs`, the source
+//! the `lagrangian!` macro expands, so an edit there changes this output.
 use derivation::equation_layout::{linear_table, nonlinear_table, render, Format};
-use derivation::{pipeline, systems, Pool};
+use derivation::lagrangian::source;
+use derivation::pipeline;
+
+const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");
 
 fn main() {
-    let mut pool = Pool::new();
-    let built = systems::thesis_head_neck(&mut pool);
-    let channels = pipeline::xyz_channels(&pool);
+    let checked = match source::check(HEAD_NECK4, "HeadNeck4") {
+        Ok(c) => c,
+        Err(e) => {
+            eprintln!("model/src/models/head_neck4.rs: {e}");
+            std::process::exit(1);
+        }
+    };
+    let mut pool = checked.pool;
     let start = std::time::Instant::now();
-    let d = match pipeline::run(&mut pool, &built.system, &channels) {
+    let d = match pipeline::run(&mut pool, &checked.system, &checked.channel_symbols) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("derivation failed: {e}");

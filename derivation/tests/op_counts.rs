@@ -3,15 +3,20 @@
 //! Op counts are deterministic, so this is a test, not a benchmark.
 
 use derivation::codegen::count::count_listing;
-use derivation::{pipeline, systems, Pool};
+use derivation::lagrangian::source;
+use derivation::{pipeline, systems};
+
+/// The thesis model as the macro sees it.
+const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");
 
 fn ours(n: Option<usize>) -> usize {
-    let mut pool = Pool::new();
-    let built = match n {
-        None => systems::thesis_head_neck(&mut pool),
-        Some(n) => systems::spherical_chain(&mut pool, n),
+    let checked = match n {
+        None => source::check(HEAD_NECK4, "HeadNeck4"),
+        Some(n) => systems::spherical_chain(n),
     };
-    let eq = derivation::lagrange::derive(&mut pool, &built.system).unwrap();
+    let checked = checked.unwrap();
+    let mut pool = checked.pool;
+    let eq = derivation::lagrange::derive(&mut pool, &checked.system).unwrap();
     let prog = pipeline::mass_and_forcing(&mut pool, &eq);
     let listed = count_listing(&prog.to_plain(&mut pool)).unwrap();
     assert_eq!(

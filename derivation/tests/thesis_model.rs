@@ -1,5 +1,5 @@
-//! The thesis's 4-DOF model built programmatically (Appendix A kinematics, Table 2 rotational
-//! terms and springs): compact coefficients, symmetric positive definite mass matrix, an
+//! The thesis's 4-DOF model (Appendix A kinematics, Table 2 rotational terms and springs), as
+//! defined in `model/src/models/head_neck4.rs` (the source the macro expands): compact coefficients, symmetric positive definite mass matrix, an
 //! independent cross-check against SymPy's derivation, and the linearization against finite
 //! differences.
 
@@ -11,13 +11,16 @@ use derivation::lagrange::{derive, rest_of_residual, Equations};
 use derivation::linearize::linearize;
 use derivation::parse::{parse_scalar, Scope};
 use derivation::equality::SplitMix;
+use derivation::lagrangian::source;
 use derivation::{systems, Env, Id, Node, Pool, SymbolId, SymbolKind};
 
-fn thesis() -> (Pool, Equations, Scope) {
-    let mut pool = Pool::new();
-    let built = systems::thesis_head_neck(&mut pool);
-    let eq = derive(&mut pool, &built.system).unwrap();
-    (pool, eq, built.scope)
+const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");
+
+fn thesis() -> (Pool, Equations) {
+    let checked = source::check(HEAD_NECK4, "HeadNeck4").unwrap();
+    let mut pool = checked.pool;
+    let eq = derive(&mut pool, &checked.system).unwrap();
+    (pool, eq)
 }
 
 /// Random admissible values: parameters positive, angles tilted away from the singular
@@ -63,7 +66,7 @@ fn cholesky_ok(m: &[Vec<f64>]) -> bool {
 
 #[test]
 fn mass_matrix_is_symmetric_and_positive_definite() {
-    let (mut pool, eq, _) = thesis();
+    let (mut pool, eq) = thesis();
     for i in 0..4 {
         for j in 0..4 {
             assert_eq!(
@@ -89,7 +92,7 @@ fn mass_matrix_is_symmetric_and_positive_definite() {
 
 #[test]
 fn theta_h_equation_has_the_compact_coefficient() {
-    let (mut pool, eq, _) = thesis();
+    let (mut pool, eq) = thesis();
     let f = pool.factor_common(eq.mass[2][0]);
     let text = format!("{} * ({})", pool.to_plain(f.common), pool.to_plain(f.rest));
     assert_eq!(
@@ -100,7 +103,7 @@ fn theta_h_equation_has_the_compact_coefficient() {
 
 #[test]
 fn no_expanded_products_of_phi_trigonometry() {
-    let (pool, eq, _) = thesis();
+    let (pool, eq) = thesis();
     let phi: Vec<SymbolId> = ["phi_n", "phi_h"]
         .iter()
         .map(|n| pool.find_symbol(n, SymbolKind::Coordinate, 0).unwrap())
@@ -200,7 +203,7 @@ fn cross_check(pool: &mut Pool, eq: &Equations, listing: &str, seed: u64) {
 
 #[test]
 fn agrees_with_sympy_physics_mechanics() {
-    let (mut pool, eq, _) = thesis();
+    let (mut pool, eq) = thesis();
     let listing = include_str!("../benches/sympy_peer/out/thesis_cse.txt");
     cross_check(&mut pool, &eq, listing, 11);
     for (n, listing) in [
@@ -208,16 +211,16 @@ fn agrees_with_sympy_physics_mechanics() {
         (2, include_str!("../benches/sympy_peer/out/chain_2_cse.txt")),
         (3, include_str!("../benches/sympy_peer/out/chain_3_cse.txt")),
     ] {
-        let mut pool = Pool::new();
-        let built = systems::spherical_chain(&mut pool, n);
-        let eq = derive(&mut pool, &built.system).unwrap();
+        let checked = systems::spherical_chain(n).unwrap();
+        let mut pool = checked.pool;
+        let eq = derive(&mut pool, &checked.system).unwrap();
         cross_check(&mut pool, &eq, listing, 100 + n as u64);
     }
 }
 
 #[test]
 fn linearization_matches_finite_differences_of_the_residual() {
-    let (mut pool, eq, _) = thesis();
+    let (mut pool, eq) = thesis();
     let channels: Vec<SymbolId> = ["x", "y", "z"]
         .iter()
         .map(|c| pool.find_symbol(c, SymbolKind::Excitation, 0).unwrap())

@@ -6,7 +6,9 @@ use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
 use headneck_tests::{
     lagrangian_input, CHAINS_SOURCE, HEAD_NECK4_SOURCE, HEAD_NECK6_SOURCE, THETA_H1_SOURCE,
 };
-use model::models::{Chain1, Chain2, Chain3, Chain4, HeadNeck4, HeadNeck4Parameters};
+use model::models::{
+    Chain1, Chain2, Chain3, Chain4, HeadNeck4, HeadNeck4Parameters, HeadNeck4Required,
+};
 use model::{Base, Model, ParameterSet};
 use nalgebra::SVector;
 use std::hint::black_box;
@@ -32,7 +34,7 @@ fn expansion(c: &mut Criterion) {
 }
 
 fn thesis_parameters() -> HeadNeck4Parameters {
-    HeadNeck4Parameters {
+    HeadNeck4Required {
         m_n: 1.06,
         m_h: 6.276,
         l_n: 0.051,
@@ -50,6 +52,7 @@ fn thesis_parameters() -> HeadNeck4Parameters {
         beta_phi_h: 2.0,
         g: 9.81,
     }
+    .into()
 }
 
 fn per_call(c: &mut Criterion) {

@@ -112,12 +112,50 @@ pub fn parse_block(pool: &mut Pool, scope: &Scope, b: &Block) -> Result<ParsedBl
     })
 }
 
+/// The names HeadNeck4 declares, in declaration order, read from its definition in
+/// `model/src/models/head_neck4.rs` (so the tables are parsed against the model itself).
+pub struct ThesisNames {
+    /// Coordinates.
+    pub coordinates: Vec<String>,
+    /// Parameters.
+    pub parameters: Vec<String>,
+    /// Excitation channels.
+    pub excitation: Vec<String>,
+}
+
+/// The names of HeadNeck4 (parsed once).
+pub fn thesis_names() -> &'static ThesisNames {
+    static NAMES: std::sync::OnceLock<ThesisNames> = std::sync::OnceLock::new();
+    NAMES.get_or_init(|| {
+        use derivation::lagrangian::ast::Item;
+        let def = derivation::lagrangian::source::definition(crate::HEAD_NECK4_SOURCE, "HeadNeck4")
+            .unwrap_or_else(|e| panic!("HeadNeck4: {e}"));
+        let mut names = ThesisNames {
+            coordinates: Vec::new(),
+            parameters: Vec::new(),
+            excitation: Vec::new(),
+        };
+        for item in &def.items {
+            let (list, decls) = match item {
+                Item::Coordinates(_, d) => (&mut names.coordinates, d),
+                Item::Parameters(_, d) => (&mut names.parameters, d),
+                Item::Excitation(_, d) => (&mut names.excitation, d),
+                _ => continue,
+            };
+            list.extend(decls.iter().map(|d| d.name.to_string()));
+        }
+        names
+    })
+}
+
 /// A scope with the thesis model's names (the HeadNeck4 declaration order).
 pub fn thesis_scope() -> Scope {
+    let names = thesis_names();
+    let refs = |v: &'static [String]| -> Vec<&'static str> { v.iter().map(String::as_str).collect() };
     Scope::mechanics(
-        &derivation::systems::THESIS_PARAMETERS,
-        &derivation::systems::THESIS_COORDINATES,
-        &["x", "y", "z"],
+        &refs(&names.parameters),
+        &refs(&names.coordinates),
+        &refs(&names.excitation),
     )
 }
 
@@ -226,7 +264,8 @@ fn find(pool: &Pool, name: &str, kind: SymbolKind, order: u8) -> Option<SymbolId
 /// The groups of one equation of motion: accelerations, velocity products, springs (by
 /// spring constant), gravity, excitation accelerations, other.
 pub fn equation_groups(pool: &mut Pool, e: Id) -> BTreeMap<String, Id> {
-    let coords: Vec<SymbolId> = derivation::systems::THESIS_COORDINATES
+    let coords: Vec<SymbolId> = thesis_names()
+        .coordinates
         .iter()
         .filter_map(|c| find(pool, c, SymbolKind::Coordinate, 0))
         .collect();
@@ -305,7 +344,8 @@ pub fn compare_equation(pool: &mut Pool, name: &str, printed: Id, derived: Id) -
 /// The groups of an energy: kinetic by velocity monomials, potential by spring constants and g.
 pub fn energy_groups(pool: &mut Pool, name: &str, e: Id) -> BTreeMap<String, Id> {
     let vars: Vec<SymbolId> = if name == "kinetic" {
-        let mut v: Vec<SymbolId> = derivation::systems::THESIS_COORDINATES
+        let mut v: Vec<SymbolId> = thesis_names()
+            .coordinates
             .iter()
             .filter_map(|c| find(pool, c, SymbolKind::Coordinate, 1))
             .collect();
@@ -345,7 +385,8 @@ pub fn compare_energy(pool: &mut Pool, name: &str, printed: Id, derived: Id) -> 
 /// (r0), and terms of second order in the deviations (dropped by a Jacobian linearization).
 pub fn linear_groups(pool: &mut Pool, e: Id) -> BTreeMap<String, Id> {
     let e = pool.simplify(e);
-    let coords: Vec<SymbolId> = derivation::systems::THESIS_COORDINATES
+    let coords: Vec<SymbolId> = thesis_names()
+        .coordinates
         .iter()
         .filter_map(|c| find(pool, c, SymbolKind::Coordinate, 0))
         .collect();
@@ -415,7 +456,8 @@ pub fn compare_linear(pool: &mut Pool, name: &str, printed: Id, derived: Id) -> 
 /// the deviations, as in the thesis's Table 4):
 /// `r|0 + sum dr/dq''|0 q'' + dr/dq'|0 q' + dr/dq|0 q + dr/da|0 a`.
 pub fn jacobian_linear(pool: &mut Pool, r: Id) -> Id {
-    let coords: Vec<SymbolId> = derivation::systems::THESIS_COORDINATES
+    let coords: Vec<SymbolId> = thesis_names()
+        .coordinates
         .iter()
         .filter_map(|c| find(pool, c, SymbolKind::Coordinate, 0))
         .collect();

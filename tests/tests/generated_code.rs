@@ -4,14 +4,16 @@
 
 use derivation::equality::SplitMix;
 use headneck_tests::{bind_state, build_model, State, HEAD_NECK4_SOURCE, THETA_H1_SOURCE};
-use model::models::{HeadNeck4, HeadNeck4Parameters, ThetaH1, ThetaH1Parameters};
+use model::models::{
+    HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, ThetaH1, ThetaH1Parameters, ThetaH1Required,
+};
 use model::{Base, Model, ParameterSet};
 use nalgebra::{SMatrix, SVector};
 
 type V4 = SVector<f64, 4>;
 
 fn random_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
-    HeadNeck4Parameters {
+    HeadNeck4Required {
         m_n: rng.uniform(0.5, 2.0),
         m_h: rng.uniform(3.0, 7.0),
         l_n: rng.uniform(0.02, 0.08),
@@ -29,6 +31,7 @@ fn random_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
         beta_phi_h: rng.uniform(1.0, 10.0),
         g: 9.81,
     }
+    .into()
 }
 
 fn random_state(rng: &mut SplitMix) -> (V4, V4, V4, Base<3>) {
@@ -271,13 +274,14 @@ fn outputs_are_the_head_cg_with_its_derivatives() {
 
 #[test]
 fn one_dof_model_is_the_thesis_theta_h_equation() {
-    let p = ThetaH1Parameters {
+    let p: ThetaH1Parameters = ThetaH1Required {
         m_h: 6.3,
         len_h: 0.05,
         i_yy_p: 0.03,
         beta_theta_h: 1.5,
         g: 9.81,
-    };
+    }
+    .into();
     let th0 = 0.3;
     let q0 = SVector::<f64, 1>::new(th0);
     let lin = ThetaH1::linearize(&p, &q0);

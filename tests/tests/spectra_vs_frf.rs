@@ -24,13 +24,14 @@ lagrangian! {
 
 #[test]
 fn h1_of_a_random_simulation_matches_the_analytic_frf() {
-    let p = DampedPendulumParameters {
+    let p: DampedPendulumParameters = DampedPendulumRequired {
         m: 1.0,
         l: 0.5,
         k: 80.0,
         c: 0.8,
         g: 9.81,
-    };
+    }
+    .into();
     let fs = 100.0;
     let n = 40_000;
     let acc = band_limited_noise(n, fs, 0.5, 12.0, 0.5, 2026).unwrap();

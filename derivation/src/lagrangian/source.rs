@@ -6,6 +6,7 @@
 use proc_macro2::{Span, TokenStream};
 
 use super::ast::LagrangianDef;
+use super::check::Checked;
 use super::derive::Built;
 
 /// The token stream inside the top-level `lagrangian! { ... }` invocation of `source` whose
@@ -40,6 +41,12 @@ pub fn find(source: &str, name: &str) -> Result<TokenStream, syn::Error> {
 /// The parsed definition of the model `name` in `source`.
 pub fn definition(source: &str, name: &str) -> Result<LagrangianDef, syn::Error> {
     syn::parse2(find(source, name)?)
+}
+
+/// Checks the model `name` of `source`: its energies parsed into a fresh pool, not yet
+/// derived (what the derivation benchmarks start from).
+pub fn check(source: &str, name: &str) -> Result<Checked, syn::Error> {
+    super::check::check(definition(source, name)?)
 }
 
 /// Checks and derives the model `name` of `source`, as the macro does.

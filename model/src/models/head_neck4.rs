@@ -99,7 +99,7 @@ impl HeadNeck4Parameters {
     /// benchmarks that need a realistic model without going through Tables 5-6; the case
     /// study's own sets come from `thesis::case`.
     pub fn representative() -> Self {
-        HeadNeck4Parameters {
+        HeadNeck4Required {
             m_n: 1.06,
             m_h: 6.3,
             l_n: 0.051,
@@ -117,5 +117,6 @@ impl HeadNeck4Parameters {
             beta_phi_h: 2.0,
             g: 9.81,
         }
+        .into()
     }
 }
