@@ -13,6 +13,17 @@
 //! * common-subexpression elimination into straight-line programs with an operation count,
 //!   printed as plain text, LaTeX or Rust tokens ([`codegen`]);
 //! * the expression language's parser ([`parse`]); its grammar is in `docs/GRAMMAR.md`.
+//! * semantic equality of expressions ([`equality`]) and the layout of equations in term groups
+//!   ([`equation_layout`], the layout of the thesis's Tables 3 and 4);
+//! * the `lagrangian!` macro pipeline, parse -> check -> derive -> emit ([`lagrangian`]), and
+//!   the spherical chain generator of the benchmarks ([`systems`]).
+//!
+//! Determinism: every output (printed equations, generated code, operation counts) depends only
+//! on the input, never on a hash seed. Hash maps in this crate are memo tables, interning indices
+//! and substitution maps that are only looked up; the two places that iterate one
+//! (`codegen::factorize`, `print::factor`) reduce it by the structural total order
+//! ([`Pool::cmp`]), and the `lagrangian` pipeline keeps declarations and sections in
+//! declaration order or in `BTreeMap`s.
 #![warn(missing_docs)]
 // Index loops over several parallel matrices (M, C, K, B rows) read clearer than zips.
 #![allow(clippy::needless_range_loop)]

@@ -58,6 +58,8 @@ pub fn linearize(pool: &mut Pool, eq: &Equations, channels: &[SymbolId]) -> Line
         .map(|&c| pool.differentiated_symbol(c, 2))
         .collect();
     // Every excitation symbol (any order) and every velocity/acceleration goes to zero.
+    // Substitution maps are only looked up (by `Pool::substitute`), never iterated, so a
+    // hash map's order cannot leak into the result.
     let mut rest_map: HashMap<SymbolId, Id> = HashMap::new();
     let excitation_syms: Vec<SymbolId> = pool
         .symbols()

@@ -78,6 +78,8 @@ impl Pool {
             return sum;
         }
         let mut terms: Vec<Term> = Vec::new();
+        // Lookup only (never iterated): which term has a given monomial. The terms themselves
+        // are visited in `terms`' canonical order, so the hash seed cannot reach the result.
         let mut index: HashMap<Key, usize> = HashMap::new();
         for t in self.terms(sum) {
             let (c, m) = self.split_coeff(t);

@@ -41,6 +41,8 @@ fn horner_sum(pool: &mut Pool, terms: Vec<Id>) -> Id {
             }
         }
     }
+    // Iterating the hash map is harmless: the maximum is unique, ties being broken by the
+    // structural total order `Pool::cmp` (distinct bases never compare equal).
     let best = count
         .iter()
         .filter(|&(_, &c)| c >= 2)

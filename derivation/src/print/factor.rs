@@ -72,6 +72,7 @@ impl Pool {
             }
         }
         let mut bases: Vec<(Id, Rational)> = mins.unwrap_or_default().into_iter().collect();
+        // The map's order is discarded: the structural order decides.
         bases.sort_by(|a, b| self.cmp(a.0, b.0));
         for (b, e) in bases {
             common_factors.push(self.pow(b, e));
