@@ -24,9 +24,7 @@ fn all_stages(mut c: Checked) -> usize {
 fn stages(c: &mut Criterion) {
     let mut g = c.benchmark_group("thesis_stages");
     g.bench_function("build_energies", |b| {
-        b.iter(|| {
-            black_box(head_neck4().system.kinetic)
-        })
+        b.iter(|| black_box(head_neck4().system.kinetic))
     });
     g.bench_function("build_and_derive", |b| {
         b.iter(|| {
@@ -38,7 +36,9 @@ fn stages(c: &mut Criterion) {
             )
         })
     });
-    g.bench_function("all_stages", |b| b.iter(|| black_box(all_stages(head_neck4()))));
+    g.bench_function("all_stages", |b| {
+        b.iter(|| black_box(all_stages(head_neck4())))
+    });
     g.finish();
 }
 

@@ -32,9 +32,9 @@
 
 pub mod calculus;
 pub mod codegen;
-pub mod eval;
 pub mod equality;
 pub mod equation_layout;
+pub mod eval;
 pub mod expand;
 pub mod expr;
 pub mod lagrange;

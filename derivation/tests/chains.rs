@@ -33,7 +33,11 @@ fn generated_chains_are_the_chain_models() {
                 .map(|d| d.iter().map(|d| d.name.to_string()).collect())
                 .collect()
         };
-        assert_eq!(declared(&model), declared(&generated), "{name}: declarations");
+        assert_eq!(
+            declared(&model),
+            declared(&generated),
+            "{name}: declarations"
+        );
         let bounds = |b: &Built| -> Vec<_> { b.parameters.iter().map(|d| d.bound).collect() };
         assert_eq!(bounds(&model), bounds(&generated), "{name}: bounds");
         let (model_eq, model_lin) = equations(model);

@@ -7,11 +7,11 @@
 
 use std::collections::HashMap;
 
+use derivation::equality::SplitMix;
 use derivation::lagrange::{derive, rest_of_residual, Equations};
+use derivation::lagrangian::source;
 use derivation::linearize::linearize;
 use derivation::parse::{parse_scalar, Scope};
-use derivation::equality::SplitMix;
-use derivation::lagrangian::source;
 use derivation::{systems, Env, Id, Node, Pool, SymbolId, SymbolKind};
 
 const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");

@@ -151,7 +151,8 @@ pub fn thesis_names() -> &'static ThesisNames {
 /// A scope with the thesis model's names (the HeadNeck4 declaration order).
 pub fn thesis_scope() -> Scope {
     let names = thesis_names();
-    let refs = |v: &'static [String]| -> Vec<&'static str> { v.iter().map(String::as_str).collect() };
+    let refs =
+        |v: &'static [String]| -> Vec<&'static str> { v.iter().map(String::as_str).collect() };
     Scope::mechanics(
         &refs(&names.parameters),
         &refs(&names.coordinates),

@@ -134,7 +134,7 @@ struct Sections<'a> {
 
 impl<'a> Sections<'a> {
     fn decls(&self) -> [(&'static str, &'a [Decl]); 3] {
-        fn of<'a>(s: Option<(Span, &'a Vec<Decl>)>) -> &'a [Decl] {
+        fn of(s: Option<(Span, &Vec<Decl>)>) -> &[Decl] {
             s.map_or(&[][..], |(_, v)| v.as_slice())
         }
         [
@@ -329,7 +329,12 @@ fn scalar(pool: &mut Pool, scope: &Scope, e: &Expr, what: &str, cx: &mut Ctxt) -
 }
 
 /// Each default is a finite constant satisfying its parameter's bound.
-fn defaults(pool: &mut Pool, scope: &Scope, parameters: &[Decl], cx: &mut Ctxt) -> Vec<Option<f64>> {
+fn defaults(
+    pool: &mut Pool,
+    scope: &Scope,
+    parameters: &[Decl],
+    cx: &mut Ctxt,
+) -> Vec<Option<f64>> {
     parameters
         .iter()
         .map(|d| {
@@ -375,13 +380,7 @@ fn defaults(pool: &mut Pool, scope: &Scope, parameters: &[Decl], cx: &mut Ctxt) 
 }
 
 /// Generalized forces per coordinate (zero where none is given), or none at all.
-fn forces(
-    pool: &mut Pool,
-    scope: &Scope,
-    sec: &Sections,
-    names: &Names,
-    cx: &mut Ctxt,
-) -> Vec<Id> {
+fn forces(pool: &mut Pool, scope: &Scope, sec: &Sections, names: &Names, cx: &mut Ctxt) -> Vec<Id> {
     let Some((_, list)) = sec.forces else {
         return Vec::new();
     };
@@ -429,26 +428,26 @@ fn outputs(pool: &mut Pool, scope: &Scope, sec: &Sections, cx: &mut Ctxt) -> Vec
         if names.insert(name.clone(), o.name.span()).is_some() {
             cx.error(o.name.span(), format!("output `{name}` is defined twice"));
         }
-        let components: Vec<(String, Id)> =
-            match parse_tokens(pool, scope, o.value.tokens.clone()) {
-                Ok(Value::Scalar(id)) => vec![(name.clone(), id)],
-                Ok(Value::Vector(v)) => ["x", "y", "z"]
-                    .iter()
-                    .zip(v)
-                    .map(|(c, id)| (format!("{name}.{c}"), id))
-                    .collect(),
-                Ok(Value::Matrix(_)) => {
-                    cx.push(syn::Error::new_spanned(
-                        &o.value.tokens,
-                        "an output must be a scalar or a vector, found a matrix",
-                    ));
-                    continue;
-                }
-                Err(e) => {
-                    cx.push(e);
-                    continue;
-                }
-            };
+        let components: Vec<(String, Id)> = match parse_tokens(pool, scope, o.value.tokens.clone())
+        {
+            Ok(Value::Scalar(id)) => vec![(name.clone(), id)],
+            Ok(Value::Vector(v)) => ["x", "y", "z"]
+                .iter()
+                .zip(v)
+                .map(|(c, id)| (format!("{name}.{c}"), id))
+                .collect(),
+            Ok(Value::Matrix(_)) => {
+                cx.push(syn::Error::new_spanned(
+                    &o.value.tokens,
+                    "an output must be a scalar or a vector, found a matrix",
+                ));
+                continue;
+            }
+            Err(e) => {
+                cx.push(e);
+                continue;
+            }
+        };
         let moving = components.iter().any(|&(_, id)| {
             pool.any_symbol(id, &mut |s| {
                 let sym = pool.symbol(s);
@@ -519,7 +518,10 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
             .unwrap_or_else(|| kinetic_tokens.clone()),
         kinetic: kinetic_tokens,
     };
-    let kinetic_span = sec.energies.get("kinetic").map_or(def.name.span(), |k| k.1.span);
+    let kinetic_span = sec
+        .energies
+        .get("kinetic")
+        .map_or(def.name.span(), |k| k.1.span);
     let system = MechanicalSystem {
         coordinates: coordinate_symbols.clone(),
         kinetic,
@@ -527,8 +529,11 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
         dissipation,
         forces,
     };
-    let (coordinates, parameters, excitation) =
-        (coordinates.to_vec(), parameters.to_vec(), excitation.to_vec());
+    let (coordinates, parameters, excitation) = (
+        coordinates.to_vec(),
+        parameters.to_vec(),
+        excitation.to_vec(),
+    );
     Ok(Checked {
         pool,
         def,

@@ -273,7 +273,12 @@ fn programs(
 fn linearization_outputs(derived: &Derived) -> Vec<(String, Id)> {
     let lin = &derived.linear;
     let mut outs = Vec::new();
-    for (name, matrix) in [("m0", &lin.m0), ("c0", &lin.c0), ("k0", &lin.k0), ("b0", &lin.b0)] {
+    for (name, matrix) in [
+        ("m0", &lin.m0),
+        ("c0", &lin.c0),
+        ("k0", &lin.k0),
+        ("b0", &lin.b0),
+    ] {
         for (i, row) in matrix.iter().enumerate() {
             for (j, &e) in row.iter().enumerate() {
                 outs.push((format!("{name}_{i}_{j}"), e));

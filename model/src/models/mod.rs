@@ -9,7 +9,7 @@ pub mod theta_h1;
 pub use chains::{Chain1, Chain2, Chain3, Chain4};
 pub use head_neck4::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required};
 pub use head_neck6::{
-    HeadNeck4Exact, HeadNeck4ExactParameters, HeadNeck4ExactRequired, HeadNeck6, HeadNeck6Parameters,
-    HeadNeck6Required,
+    HeadNeck4Exact, HeadNeck4ExactParameters, HeadNeck4ExactRequired, HeadNeck6,
+    HeadNeck6Parameters, HeadNeck6Required,
 };
 pub use theta_h1::{ThetaH1, ThetaH1Parameters, ThetaH1Required};
