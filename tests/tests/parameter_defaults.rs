@@ -13,7 +13,7 @@ lagrangian! {
             /// Stiffness.
             k [N / m] >= 0,
             /// Damping, off unless asked for.
-            c [N * s / m] >= 0 = 0,
+            c [N * s / m] >= 0 = 0 tex "c_d",
             /// A constant force, as a constant expression.
             f [N] = -3 / 4,
             /// A positive default.
@@ -63,4 +63,14 @@ fn defaulted_parameters_enter_the_equations() {
     // m u'' = -k u + f: the default preload f = -3/4 is in the generated residual.
     let a = Oscillator::accelerations(&p, &q, &qd, &base).unwrap();
     assert!((a[0] - (-8.0 * 0.25 - 0.75) / 2.0).abs() < 1e-12, "{a}");
+}
+
+#[test]
+fn a_default_may_be_followed_by_the_latex_name() {
+    use model::Model;
+    assert!(
+        Oscillator::EQUATIONS_LATEX.contains("c_d"),
+        "{}",
+        Oscillator::EQUATIONS_LATEX
+    );
 }

@@ -41,7 +41,8 @@ pub enum Bound {
     NonNegative,
 }
 
-/// `attr* name [unit] > 0`: a declared coordinate, parameter or excitation channel.
+/// `attr* name [unit] > 0 = default tex "..."`: a declared coordinate, parameter or excitation
+/// channel (bound and default for parameters only).
 #[derive(Debug, Clone)]
 pub struct Decl {
     /// Doc comments and other attributes.
