@@ -1,0 +1,227 @@
+//! Emit: Rust code for a checked, derived model, one function per generated section: the
+//! parameter structs ([`parameters`]), the model type with its index constants and docs
+//! ([`model_type`]), its straight-line evaluation functions ([`functions`]: mass matrix,
+//! residual, accelerations, energy; [`linearization`]: the linearized equations and outputs;
+//! [`outputs`]), the text of its equations ([`text`]) and the `::model::Model` trait
+//! implementation ([`model_impl`]). Every path goes through `::model` (its `__private` module
+//! re-exports nalgebra), so a user crate depends on `model` alone.
+
+pub mod functions;
+pub mod linearization;
+pub mod model_impl;
+pub mod model_type;
+pub mod outputs;
+pub mod parameters;
+pub mod text;
+
+use std::collections::HashMap;
+
+use proc_macro2::{Ident, TokenStream};
+use quote::{format_ident, quote};
+
+use super::derive::{Built, Compiled, Input};
+use crate::expr::{Pool, SymbolId};
+
+/// Doc attributes, one per line.
+pub(crate) fn docs(lines: &[String]) -> TokenStream {
+    let mut t = TokenStream::new();
+    for l in lines {
+        let l = format!(" {l}");
+        t.extend(quote!(#[doc = #l]));
+    }
+    t
+}
+
+/// Names and types shared by the sections.
+pub struct Context {
+    /// Visibility of the generated items.
+    pub vis: syn::Visibility,
+    /// The model type.
+    pub name: Ident,
+    /// `<Name>Parameters`.
+    pub parameters: Ident,
+    /// Number of coordinates.
+    pub n: usize,
+    /// Number of excitation channels.
+    pub c: usize,
+    /// Number of scalar output channels.
+    pub k: usize,
+    /// `::model::__private::nalgebra`.
+    pub nalgebra: TokenStream,
+    /// `SVector<f64, n>` (type position).
+    pub vector: TokenStream,
+    /// `SMatrix<f64, n, n>` (type position).
+    pub matrix: TokenStream,
+    /// `SVector::<f64, n>` (expression position).
+    pub vector_expr: TokenStream,
+    /// `SMatrix::<f64, n, n>` (expression position).
+    pub matrix_expr: TokenStream,
+    /// `::model::Base<c>`.
+    pub base: TokenStream,
+}
+
+impl Context {
+    fn new(b: &Built) -> Context {
+        let (n, c) = (b.coordinates.len(), b.excitation.len());
+        let nalgebra = quote!(::model::__private::nalgebra);
+        Context {
+            vis: b.def.vis.clone(),
+            name: b.def.name.clone(),
+            parameters: format_ident!("{}Parameters", b.def.name),
+            n,
+            c,
+            k: b.outputs.len(),
+            vector: quote!(#nalgebra::SVector<f64, #n>),
+            matrix: quote!(#nalgebra::SMatrix<f64, #n, #n>),
+            vector_expr: quote!(#nalgebra::SVector::<f64, #n>),
+            matrix_expr: quote!(#nalgebra::SMatrix::<f64, #n, #n>),
+            base: quote!(::model::Base<#c>),
+            nalgebra,
+        }
+    }
+}
+
+/// Where each input symbol lives in the generated functions.
+struct Inputs {
+    map: HashMap<SymbolId, TokenStream>,
+}
+
+impl Inputs {
+    fn new(b: &Built) -> Inputs {
+        let map = b
+            .inputs
+            .iter()
+            .map(|&(s, input)| {
+                let tokens = match input {
+                    Input::Parameter(i) => {
+                        let f = &b.parameters[i].name;
+                        quote!(p.#f)
+                    }
+                    Input::Coordinate(i, 0) => quote!(q[#i]),
+                    Input::Coordinate(i, 1) => quote!(qd[#i]),
+                    Input::Coordinate(i, _) => quote!(qdd[#i]),
+                    Input::OperatingPoint(i) => quote!(q0[#i]),
+                    Input::Channel(c, 0) => quote!(base.position[#c]),
+                    Input::Channel(c, 1) => quote!(base.velocity[#c]),
+                    Input::Channel(c, _) => quote!(base.acceleration[#c]),
+                    Input::Time => quote!(base.time),
+                };
+                (s, tokens)
+            })
+            .collect();
+        Inputs { map }
+    }
+
+    fn tokens(&self, pool: &Pool, s: SymbolId) -> TokenStream {
+        match self.map.get(&s) {
+            Some(t) => t.clone(),
+            None => {
+                let msg = format!(
+                    "internal error: generated code reads `{}`, which is not an input here",
+                    pool.symbol(s).source()
+                );
+                quote!(compile_error!(#msg))
+            }
+        }
+    }
+}
+
+/// A program as Rust: `let` statements and one expression per output.
+pub struct Code {
+    /// The temporaries.
+    pub statements: TokenStream,
+    /// One expression per program output, in order.
+    pub outputs: Vec<TokenStream>,
+    /// Operation count.
+    pub ops: usize,
+}
+
+impl Code {
+    /// The `index`th output expression.
+    pub fn output(&self, index: usize) -> TokenStream {
+        self.outputs.get(index).cloned().unwrap_or_default()
+    }
+}
+
+fn code(pool: &mut Pool, inputs: &Inputs, compiled: &Compiled) -> Code {
+    let rust = compiled
+        .program
+        .to_rust(pool, &mut |p, s| inputs.tokens(p, s));
+    Code {
+        statements: rust.statements,
+        outputs: rust.outputs,
+        ops: compiled.ops,
+    }
+}
+
+/// The Rust of every generated function.
+pub struct Codes {
+    /// `mass_matrix`.
+    pub mass: Code,
+    /// `mass_matrix_and_rest`.
+    pub mass_and_rest: Code,
+    /// `energy`.
+    pub energy: Code,
+    /// `linearize`.
+    pub linear: Code,
+    /// `outputs`.
+    pub outputs: Code,
+    /// `linearize_outputs`.
+    pub output_linear: Code,
+}
+
+impl Codes {
+    fn new(b: &mut Built) -> Codes {
+        let inputs = Inputs::new(b);
+        let p = &b.programs;
+        let pool = &mut b.pool;
+        Codes {
+            mass: code(pool, &inputs, &p.mass),
+            mass_and_rest: code(pool, &inputs, &p.mass_and_rest),
+            energy: code(pool, &inputs, &p.energy),
+            linear: code(pool, &inputs, &p.linear),
+            outputs: code(pool, &inputs, &p.outputs),
+            output_linear: code(pool, &inputs, &p.output_linear),
+        }
+    }
+}
+
+/// Emits the generated items.
+pub fn emit(b: &mut Built) -> TokenStream {
+    let cx = Context::new(b);
+    let codes = Codes::new(b);
+    let text = text::equations(b);
+    let parameters = parameters::items(&cx, b);
+    let model_type = model_type::item(&cx, b);
+    let functions = functions::items(&cx, &codes);
+    let linearization = linearization::items(&cx, &codes);
+    let outputs = outputs::items(&cx, &codes);
+    let constants = model_type::constants(b, &codes);
+    let model_impl = model_impl::item(&cx, b, &text);
+    let name = &cx.name;
+    // The generated arithmetic is parenthesized by construction and index-heavy; these lints
+    // are about hand-written style, not about its correctness.
+    quote! {
+        #parameters
+        #model_type
+
+        #[allow(
+            unused_parens,
+            clippy::double_parens,
+            clippy::suspicious_operation_groupings,
+            clippy::approx_constant,
+            clippy::excessive_precision,
+            clippy::let_and_return,
+            clippy::too_many_lines,
+            clippy::many_single_char_names
+        )]
+        impl #name {
+            #constants
+            #functions
+            #linearization
+            #outputs
+        }
+
+        #model_impl
+    }
+}
