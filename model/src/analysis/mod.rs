@@ -1,11 +1,14 @@
 //! Analyses generic over any generated [`crate::Model`]: stability, modes, frequency response,
-//! nonlinear simulation and spectral estimation.
+//! nonlinear simulation and spectral estimation, with the shared input reader ([`csv`]) and
+//! pseudo-random generator ([`random`]).
 
+pub mod csv;
 pub mod dense;
 pub mod error;
 pub mod fit;
 pub mod frf;
 pub mod modal;
+pub mod random;
 pub mod simulate;
 pub mod spectra;
 pub mod stability;
