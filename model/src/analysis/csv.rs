@@ -405,24 +405,38 @@ mod tests {
         let e = read_numeric_csv("\n0,1\n0.1,2\n", &TA).unwrap_err();
         assert_eq!(e.line, 2);
         assert!(matches!(e.kind, CsvErrorKind::HeaderIsData { .. }));
-        assert!(e.to_string().starts_with("line 2: expected a header"), "{e}");
+        assert!(
+            e.to_string().starts_with("line 2: expected a header"),
+            "{e}"
+        );
     }
 
     #[test]
     fn semicolons_and_tabs_are_named() {
         let e = read_numeric_csv("time;acceleration\n0;1\n", &TA).unwrap_err();
-        assert_eq!((e.line, &e.kind), (1, &CsvErrorKind::Delimiter { found: ';' }));
+        assert_eq!(
+            (e.line, &e.kind),
+            (1, &CsvErrorKind::Delimiter { found: ';' })
+        );
         assert!(e.to_string().contains("semicolons"), "{e}");
         let e = read_numeric_csv("t,a\n0\t1\n", &TA).unwrap_err();
-        assert_eq!((e.line, &e.kind), (2, &CsvErrorKind::Delimiter { found: '\t' }));
-        assert!(e.to_string().contains("line 2: the fields are separated by tabs"));
+        assert_eq!(
+            (e.line, &e.kind),
+            (2, &CsvErrorKind::Delimiter { found: '\t' })
+        );
+        assert!(e
+            .to_string()
+            .contains("line 2: the fields are separated by tabs"));
         // A decimal comma between semicolons still names the semicolon.
         let (line, k) = kind("t,a\n0,5;1,5\n", &TA);
         assert_eq!((line, k), (2, CsvErrorKind::Delimiter { found: ';' }));
         // Commas win: a stray semicolon in a well-formed row is just a bad number.
         let (line, k) = kind("t,a\n0,1;\n", &TA);
         assert_eq!(line, 2);
-        assert!(matches!(k, CsvErrorKind::NotANumber { column: 1, .. }), "{k:?}");
+        assert!(
+            matches!(k, CsvErrorKind::NotANumber { column: 1, .. }),
+            "{k:?}"
+        );
     }
 
     #[test]
@@ -444,13 +458,26 @@ mod tests {
         assert_eq!(e.to_string(), "line 2: column `a` is empty");
         let (line, k) = kind("t,a\n0,1\n1,NaN\n", &TA);
         assert_eq!(line, 3);
-        assert!(matches!(k, CsvErrorKind::NonFinite { column: 1, .. }), "{k:?}");
+        assert!(
+            matches!(k, CsvErrorKind::NonFinite { column: 1, .. }),
+            "{k:?}"
+        );
         let (line, k) = kind("t,a\n-inf,1\n", &TA);
         assert_eq!(line, 2);
-        assert!(matches!(k, CsvErrorKind::NonFinite { column: 0, .. }), "{k:?}");
+        assert!(
+            matches!(k, CsvErrorKind::NonFinite { column: 0, .. }),
+            "{k:?}"
+        );
         // A described header must still have the right number of names.
         let (line, k) = kind("t\n0\n", &TA);
         assert_eq!(line, 1);
-        assert!(matches!(k, CsvErrorKind::FieldCount { expected: 2, found: 1, .. }));
+        assert!(matches!(
+            k,
+            CsvErrorKind::FieldCount {
+                expected: 2,
+                found: 1,
+                ..
+            }
+        ));
     }
 }
