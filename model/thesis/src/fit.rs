@@ -345,41 +345,17 @@ mod tests {
     use crate::helmet_study::{beta_for_frequency, ModelKind};
     use model::analysis::frf::frequency_response;
     use model::analysis::modal::{damping_matrix, Damping};
+    use model::analysis::random::{box_muller, SplitMix64};
     use model::models::HeadNeck4;
-
-    /// SplitMix64 (Steele, Lea and Flood 2014): a tiny deterministic generator.
-    struct SplitMix64(u64);
-
-    impl SplitMix64 {
-        fn next_u64(&mut self) -> u64 {
-            self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-            let mut z = self.0;
-            z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-            z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-            z ^ (z >> 31)
-        }
-
-        /// Uniform in (0, 1]: the top 53 bits plus one, so that `ln` is finite.
-        fn uniform(&mut self) -> f64 {
-            ((self.next_u64() >> 11) as f64 + 1.0) / (1u64 << 53) as f64
-        }
-
-        /// Two independent standard normal deviates (Box-Muller).
-        fn normal_pair(&mut self) -> (f64, f64) {
-            let (u1, u2) = (self.uniform(), self.uniform());
-            let r = (-2.0 * u1.ln()).sqrt();
-            let t = 2.0 * std::f64::consts::PI * u2;
-            (r * t.cos(), r * t.sin())
-        }
-    }
 
     /// Adds complex Gaussian noise of RMS magnitude `level * |h|` to every point.
     fn add_noise(clean: &[Complex64], level: f64, seed: u64) -> Vec<Complex64> {
-        let mut rng = SplitMix64(seed);
+        let mut rng = SplitMix64::new(seed);
         clean
             .iter()
             .map(|h| {
-                let (n1, n2) = rng.normal_pair();
+                // The fixture's stream: both uniforms in (0, 1] (not `normal_pair`'s 1 - u, u).
+                let (n1, n2) = box_muller(rng.uniform_positive(), rng.uniform_positive());
                 *h + Complex64::new(n1, n2) * (level * h.norm() / std::f64::consts::SQRT_2)
             })
             .collect()

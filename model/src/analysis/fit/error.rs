@@ -1,0 +1,174 @@
+//! Typed errors of reading measured data and of fitting.
+
+use std::fmt;
+
+use super::CSV_HEADER;
+use crate::analysis::csv::CsvError;
+use crate::ModelError;
+
+/// Why reading data or fitting failed.
+#[derive(Debug, Clone, PartialEq)]
+pub enum FitError {
+    /// The CSV text has no header line (it is empty, or only comments and blank lines).
+    MissingHeader,
+    /// The first non-comment line is not `frequency_hz,real,imag`.
+    BadHeader {
+        /// 1-based line number.
+        line: usize,
+        /// The line as found.
+        found: String,
+    },
+    /// A line the CSV reader rejects: not three comma-separated fields, a field that is not
+    /// a number, or a semicolon/tab delimiter.
+    MalformedRow {
+        /// 1-based line number (the same as `error.line`).
+        line: usize,
+        /// The reader's error (its [`std::error::Error::source`] is this error's source).
+        error: CsvError,
+    },
+    /// A value is NaN or infinite.
+    NonFiniteValue {
+        /// 1-based line number (for data built in code: the 0-based point index).
+        line: usize,
+        /// The column (`frequency_hz`, `real` or `imag`).
+        column: &'static str,
+    },
+    /// A frequency is zero or negative.
+    NonPositiveFrequency {
+        /// 1-based line number (for data built in code: the 0-based point index).
+        line: usize,
+        /// The frequency, Hz.
+        value: f64,
+    },
+    /// A frequency is not larger than the one before it.
+    NonIncreasingFrequency {
+        /// 1-based line number (for data built in code: the 0-based point index).
+        line: usize,
+        /// The previous frequency, Hz.
+        previous: f64,
+        /// This frequency, Hz.
+        value: f64,
+    },
+    /// Fewer data points than a fit needs.
+    TooFewPoints {
+        /// Points found (with non-zero weight, for a fit).
+        found: usize,
+        /// Points needed.
+        required: usize,
+    },
+    /// Inconsistent data built in code (e.g. different numbers of frequencies and values).
+    InvalidData(String),
+    /// An invalid argument: initial guess, weights, options, channel index.
+    InvalidInput(String),
+    /// The model parameters of the case are rejected by the model.
+    Model(ModelError),
+    /// The model returned NaN or infinity at the initial guess.
+    ModelEvaluation {
+        /// The parameters.
+        params: Vec<f64>,
+        /// The frequency, Hz.
+        frequency_hz: f64,
+    },
+    /// Levenberg-Marquardt stopped without meeting its convergence criteria.
+    NotConverged {
+        /// The optimizer's termination reason.
+        termination: String,
+        /// Residual evaluations used.
+        evaluations: usize,
+        /// The parameters where it stopped.
+        params: Vec<f64>,
+    },
+    /// The data do not determine the parameters (singular or near-singular `J^T J`).
+    Unidentifiable(String),
+    /// The estimate is outside the physical range.
+    NonPhysical {
+        /// Parameter name.
+        parameter: &'static str,
+        /// Its estimate.
+        value: f64,
+        /// The bound it violates.
+        bound: f64,
+        /// Why the bound matters.
+        reason: String,
+    },
+}
+
+impl fmt::Display for FitError {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            FitError::MissingHeader => write!(
+                f,
+                "the CSV has no header line (expected `{}`)",
+                CSV_HEADER.join(",")
+            ),
+            FitError::BadHeader { line, found } => write!(
+                f,
+                "line {line}: expected the header `{}`, found `{found}`",
+                CSV_HEADER.join(",")
+            ),
+            FitError::MalformedRow { error, .. } => write!(f, "{error}"),
+            FitError::NonFiniteValue { line, column } => {
+                write!(f, "line {line}: `{column}` is NaN or infinite")
+            }
+            FitError::NonPositiveFrequency { line, value } => {
+                write!(f, "line {line}: frequency {value} Hz is not positive")
+            }
+            FitError::NonIncreasingFrequency {
+                line,
+                previous,
+                value,
+            } => write!(
+                f,
+                "line {line}: frequency {value} Hz does not increase (previous {previous} Hz)"
+            ),
+            FitError::TooFewPoints { found, required } => {
+                write!(f, "{found} data points, at least {required} are needed")
+            }
+            FitError::InvalidData(s) => write!(f, "invalid data: {s}"),
+            FitError::InvalidInput(s) => write!(f, "invalid input: {s}"),
+            FitError::Model(e) => write!(f, "{e}"),
+            FitError::ModelEvaluation {
+                params,
+                frequency_hz,
+            } => write!(
+                f,
+                "the model is NaN or infinite at the initial guess {params:?}, {frequency_hz} Hz"
+            ),
+            FitError::NotConverged {
+                termination,
+                evaluations,
+                params,
+            } => write!(
+                f,
+                "the fit did not converge: {termination} after {evaluations} evaluations \
+                 (stopped at {params:?})"
+            ),
+            FitError::Unidentifiable(s) => write!(f, "the parameters are not identifiable: {s}"),
+            FitError::NonPhysical {
+                parameter,
+                value,
+                bound,
+                reason,
+            } => write!(
+                f,
+                "non-physical estimate `{parameter}` = {value:.6e} (bound {bound:.6e}): {reason}"
+            ),
+        }
+    }
+}
+
+impl std::error::Error for FitError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            FitError::MalformedRow { error, .. } => Some(error),
+            FitError::Model(e) => Some(e),
+            _ => None,
+        }
+    }
+}
+
+impl From<ModelError> for FitError {
+    fn from(e: ModelError) -> Self {
+        FitError::Model(e)
+    }
+}
