@@ -172,3 +172,37 @@ impl From<ModelError> for FitError {
         FitError::Model(e)
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::analysis::fit::read_frf_csv;
+    use std::error::Error;
+
+    #[test]
+    fn wrapped_errors_keep_their_cause() {
+        let inner = ModelError::UnknownParameter("beta".into());
+        let e = FitError::from(inner.clone());
+        let source = e.source().expect("the model error");
+        assert_eq!(source.downcast_ref::<ModelError>(), Some(&inner));
+        assert_eq!(e.to_string(), inner.to_string());
+
+        // CSV: fit error -> reader error (same line) -> float parse error.
+        let e = read_frf_csv("frequency_hz,real,imag\n1,0,0\n2,x1,0\n").unwrap_err();
+        let FitError::MalformedRow { line, error } = &e else {
+            panic!("expected a malformed row, got {e:?}");
+        };
+        assert_eq!((*line, error.line), (3, 3));
+        let source = e.source().expect("the CSV error");
+        assert_eq!(source.downcast_ref::<CsvError>(), Some(error));
+        let parse = source.source().expect("the parse error");
+        assert!(parse.is::<std::num::ParseFloatError>());
+        assert_eq!(e.to_string(), "line 3: column `real`: `x1` is not a number");
+
+        // Semicolon files are named as such, at the header's line.
+        let e = read_frf_csv("# c\nfrequency_hz;real;imag\n1;0;0\n").unwrap_err();
+        assert!(matches!(e, FitError::MalformedRow { line: 2, .. }), "{e:?}");
+        assert!(e.to_string().contains("semicolons"), "{e}");
+        assert!(FitError::MissingHeader.source().is_none());
+    }
+}

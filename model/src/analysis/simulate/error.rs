@@ -114,3 +114,29 @@ impl std::error::Error for SimulationError {
         }
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use std::error::Error;
+
+    #[test]
+    fn wrapped_errors_keep_their_cause() {
+        let model = ModelError::SingularMassMatrix;
+        let e = SimulationError::Model {
+            time: 0.5,
+            error: model.clone(),
+        };
+        assert_eq!(e.source().unwrap().downcast_ref(), Some(&model));
+        let e = SimulationError::InvalidParameters(model.clone());
+        assert_eq!(e.source().unwrap().downcast_ref(), Some(&model));
+        let channel = ChannelError::ZeroFrequency;
+        let e = SimulationError::InvalidBase {
+            channel: 2,
+            error: channel.clone(),
+        };
+        assert_eq!(e.source().unwrap().downcast_ref(), Some(&channel));
+        assert!(e.to_string().contains("channel 2"), "{e}");
+        assert!(SimulationError::Stiff { time: 1.0 }.source().is_none());
+    }
+}
