@@ -39,6 +39,33 @@ pub fn cross_spectra(
     fs: f64,
     opts: &WelchOptions,
 ) -> Result<CrossSpectra, SpectraError> {
+    check_pair(x, y, fs, opts)?;
+    let mut welch = Welch::new(x.len(), fs, opts);
+    let (sxx, syy, sxy) = averaged_spectra(&mut welch, x, y, opts.segment_len);
+    let h1 = sxx
+        .iter()
+        .zip(&sxy)
+        .map(|(&pxx, &pxy)| h1(pxx, pxy))
+        .collect();
+    let coherence = sxx
+        .iter()
+        .zip(&syy)
+        .zip(&sxy)
+        .map(|((&pxx, &pyy), &pxy)| coherence(pxx, pyy, pxy))
+        .collect();
+    Ok(CrossSpectra {
+        frequency: frequencies(opts.segment_len, fs),
+        sxx,
+        syy,
+        sxy,
+        h1,
+        coherence,
+        segments: welch.segments,
+    })
+}
+
+/// The checks of [`cross_spectra`], in its documented order.
+fn check_pair(x: &[f64], y: &[f64], fs: f64, opts: &WelchOptions) -> Result<(), SpectraError> {
     check_rate(fs)?;
     opts.validate()?;
     if x.is_empty() || y.is_empty() {
@@ -51,9 +78,17 @@ pub fn cross_spectra(
         });
     }
     check_signal(x, "x", opts.segment_len)?;
-    check_signal(y, "y", opts.segment_len)?;
-    let mut welch = Welch::new(x.len(), fs, opts);
-    let len = opts.segment_len;
+    check_signal(y, "y", opts.segment_len)
+}
+
+/// `Sxx`, `Syy` and `Sxy = E[conj(X) Y]` averaged over the segments and scaled to one-sided
+/// densities.
+fn averaged_spectra(
+    welch: &mut Welch,
+    x: &[f64],
+    y: &[f64],
+    len: usize,
+) -> (Vec<f64>, Vec<f64>, Vec<Complex64>) {
     let mut bx = vec![Complex64::default(); len];
     let mut by = vec![Complex64::default(); len];
     let mut sxx = vec![0.0; welch.bins];
@@ -75,40 +110,29 @@ pub fn cross_spectra(
         syy[k] *= c;
         sxy[k] *= c;
     }
-    let h1 = sxx
-        .iter()
-        .zip(&sxy)
-        .map(|(&pxx, &pxy)| {
-            let h = pxy / pxx;
-            if pxx > 0.0 && h.re.is_finite() && h.im.is_finite() {
-                h
-            } else {
-                Complex64::default()
-            }
-        })
-        .collect();
-    let coherence = sxx
-        .iter()
-        .zip(&syy)
-        .zip(&sxy)
-        .map(|((&pxx, &pyy), &pxy)| {
-            let g = pxy.norm_sqr() / pxx / pyy;
-            if pxx > 0.0 && pyy > 0.0 && g.is_finite() {
-                g.clamp(0.0, 1.0)
-            } else {
-                0.0
-            }
-        })
-        .collect();
-    Ok(CrossSpectra {
-        frequency: frequencies(len, fs),
-        sxx,
-        syy,
-        sxy,
-        h1,
-        coherence,
-        segments: welch.segments,
-    })
+    (sxx, syy, sxy)
+}
+
+/// H1 `= Sxy / Sxx`; 0 where `Sxx` is zero or the ratio is not finite (no input power: the
+/// transfer is not observed there).
+fn h1(pxx: f64, pxy: Complex64) -> Complex64 {
+    let h = pxy / pxx;
+    if pxx > 0.0 && h.re.is_finite() && h.im.is_finite() {
+        h
+    } else {
+        Complex64::default()
+    }
+}
+
+/// Coherence `|Sxy|^2 / (Sxx Syy)` clamped to `[0, 1]` (rounding can push it just past 1);
+/// 0 where either auto-spectrum is zero.
+fn coherence(pxx: f64, pyy: f64, pxy: Complex64) -> f64 {
+    let g = pxy.norm_sqr() / pxx / pyy;
+    if pxx > 0.0 && pyy > 0.0 && g.is_finite() {
+        g.clamp(0.0, 1.0)
+    } else {
+        0.0
+    }
 }
 
 #[cfg(test)]
