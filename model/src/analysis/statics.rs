@@ -135,7 +135,9 @@ mod tests {
         /// `k (theta - theta0) + m g l sin(theta) = 0`.
         SpringPendulum {
             coordinates { theta [rad] }
-            parameters { m [kg] > 0, l [m] > 0, g [m / s^2] >= 0, k [N * m / rad] >= 0, theta0 [rad] }
+            parameters {
+                m [kg] > 0, l [m] > 0, g [m / s^2] >= 0, k [N * m / rad] >= 0, theta0 [rad]
+            }
             let bob = [l * sin(theta), 0, -l * cos(theta)];
             kinetic = m / 2 * dot(dt(bob), dt(bob));
             potential = k / 2 * (theta - theta0)^2 + m * g * bob.z;
@@ -217,10 +219,11 @@ mod tests {
         // the line search cannot recover: a typed failure, not a wrong answer.
         let start = SVector::<f64, 1>::new(std::f64::consts::FRAC_PI_2);
         let e = static_equilibrium::<SpringPendulum, 1, 0, 0>(&pendulum(0.0), start);
-        assert!(
-            matches!(e, Err(EquilibriumError::NoConvergence { residual_norm }) if residual_norm > 1.0),
-            "{e:?}"
-        );
+        let stuck = match e {
+            Err(EquilibriumError::NoConvergence { residual_norm }) => residual_norm > 1.0,
+            _ => false,
+        };
+        assert!(stuck, "{e:?}");
         // Invalid parameters are wrapped, with the model's error as the source.
         let bad = SpringPendulumParameters { m: -1.0, ..p };
         let e = static_equilibrium::<SpringPendulum, 1, 0, 0>(&bad, SVector::zeros()).unwrap_err();

@@ -130,10 +130,10 @@ pub fn read_frf_csv(text: &str) -> Result<MeasuredFrf, FitError> {
 /// The points of a table read with the columns [`CSV_HEADER`], checked row by row so that an
 /// error names the row's line.
 fn measured_from_table(table: NumericTable) -> Result<MeasuredFrf, FitError> {
-    let [frequency_hz, re, im]: [Vec<f64>; 3] = table
-        .columns
-        .try_into()
-        .expect("the reader returns one vector per column of CSV_HEADER");
+    // The reader returns one column per name of CSV_HEADER.
+    let mut columns = table.columns.into_iter();
+    let mut next = || columns.next().unwrap_or_default();
+    let (frequency_hz, re, im) = (next(), next(), next());
     for k in 0..frequency_hz.len() {
         let previous = k.checked_sub(1).map(|j| frequency_hz[j]);
         check_point(table.lines[k], frequency_hz[k], re[k], im[k], previous)?;

@@ -1,8 +1,9 @@
 //! Nonlinear time simulation under prescribed base motion.
 //!
 //! [`simulate`] integrates the full nonlinear equations of motion of any generated
-//! [`Model`] with the state `(q, q')` and the accelerations of
-//! [`Model::accelerations`] (a checked Cholesky solve of `M(q) q'' = -rest`), using
+//! [`Model`](crate::Model) with the state `(q, q')` and the accelerations of
+//! [`Model::accelerations`](crate::Model::accelerations) (a checked Cholesky solve of
+//! `M(q) q'' = -rest`), using
 //! `ode_solvers`' Dopri5: the adaptive explicit Dormand-Prince 5(4) pair with its order-4
 //! dense output, evaluated at a uniform grid of output times. At every output time the
 //! trajectory holds `q`, `q'`, `q''`, the energies and the model's named outputs.

@@ -7,7 +7,8 @@ use super::SimulationError;
 /// about 200 bytes, so the limit is about 1 GB of results.
 pub const MAX_SAMPLES: usize = 5_000_000;
 
-/// Integration and output settings of [`simulate`]. The simulation starts at `t = 0`.
+/// Integration and output settings of [`simulate`](super::simulate). The simulation starts at
+/// `t = 0`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SimulationOptions {
     /// End time (s), finite, positive and at least `output_step`.
