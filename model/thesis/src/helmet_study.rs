@@ -11,30 +11,21 @@
 //! * [`OperatingPointKind::Equilibrium`]: the thesis's springs with zero neutral angle, and
 //!   `q0` solved by Newton's method from the geometric posture.
 
-use nalgebra::SVector;
 use std::fmt;
 
 use crate::case::{properties, Assumptions, CaseProperties};
 use crate::combine::PropertyError;
 use crate::data::{HelmetCase, TABLE7};
+use crate::oneeq::OneeqError;
 use crate::statics::StaticsError;
+use crate::study::model::{CaseModel, ModelVisitor};
 use crate::units::n_cm_to_n_m;
+use model::analysis::simulate::SimulationError;
 use model::analysis::stability::{stability, Stability, UnstableMode};
 use model::analysis::statics::static_equilibrium;
 use model::analysis::AnalysisError;
-use model::models::{HeadNeck4, HeadNeck6, ThetaH1};
-use model::Model;
 
-/// Which model of the case.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum ModelKind {
-    /// The 1-DOF theta_H model of Section III (what ONEEQ.FOR evaluates).
-    OneDof,
-    /// The 4-DOF HeadNeck4 model.
-    FourDof,
-    /// The 6-DOF HeadNeck6 model with lateral bending.
-    SixDof,
-}
+pub use crate::study::model::ModelKind;
 
 /// How the operating point is obtained (see the module docs).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -50,10 +41,30 @@ pub enum OperatingPointKind {
 pub enum StudyError {
     /// Invalid properties.
     Properties(PropertyError),
+    /// The properties of a helmet case (under the run's inputs) are not physical.
+    Case {
+        /// The case.
+        case: HelmetCase,
+        /// What is wrong with its properties.
+        source: PropertyError,
+    },
     /// A linear analysis failed.
     Analysis(AnalysisError),
+    /// The operating point is unstable, so a base excitation has no steady response.
+    NoSteadyResponse(AnalysisError),
     /// The static equilibrium could not be found.
     Statics(StaticsError),
+    /// The nonlinear simulation failed.
+    Simulation(SimulationError),
+    /// The thesis's program ONEEQ.FOR could not run.
+    Oneeq(OneeqError),
+    /// A named excitation channel the model does not have.
+    UnknownChannel {
+        /// The name asked for.
+        name: String,
+        /// The model.
+        model: ModelKind,
+    },
     /// No spring constant in the searched range meets the requirement.
     NotFound(String),
 }
@@ -62,14 +73,41 @@ impl fmt::Display for StudyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             StudyError::Properties(e) => write!(f, "{e}"),
+            StudyError::Case { case, source } => {
+                write!(f, "helmet case `{}`: {source}", case.name())
+            }
             StudyError::Analysis(e) => write!(f, "{e}"),
+            StudyError::NoSteadyResponse(e) => write!(f, "{e}: no steady frequency response"),
             StudyError::Statics(e) => write!(f, "{e}"),
+            StudyError::Simulation(e) => write!(f, "{e}"),
+            StudyError::Oneeq(e) => write!(f, "{e}"),
+            StudyError::UnknownChannel { name, model } => write!(
+                f,
+                "unknown excitation channel `{name}`: this model has {}",
+                model
+                    .axes()
+                    .iter()
+                    .map(|a| a.name())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
             StudyError::NotFound(s) => f.write_str(s),
         }
     }
 }
 
-impl std::error::Error for StudyError {}
+impl std::error::Error for StudyError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            StudyError::Properties(e) | StudyError::Case { source: e, .. } => Some(e),
+            StudyError::Analysis(e) | StudyError::NoSteadyResponse(e) => Some(e),
+            StudyError::Statics(e) => Some(e),
+            StudyError::Simulation(e) => Some(e),
+            StudyError::Oneeq(e) => Some(e),
+            StudyError::UnknownChannel { .. } | StudyError::NotFound(_) => None,
+        }
+    }
+}
 
 /// The modes at one spring constant.
 #[derive(Debug, Clone, PartialEq)]
@@ -130,49 +168,39 @@ pub fn modes_at(
     beta: f64,
     a: &Assumptions,
 ) -> Result<ModalPoint, StudyError> {
-    match kind {
-        ModelKind::OneDof => {
-            let params = p.theta_h1(beta, a);
-            let mut q0 = SVector::<f64, 1>::new(p.theta_h0);
-            if op == OperatingPointKind::Equilibrium {
-                q0 = static_equilibrium::<ThetaH1, 1, 2, 3>(&params, q0)
-                    .map_err(|e| StudyError::Statics(e.into()))?
-                    .q;
-            }
-            let s = stability(&ThetaH1::linearize(&params, &q0), &ThetaH1::COORDINATES)
-                .map_err(StudyError::Analysis)?;
-            Ok(modal_point(beta, q0.as_slice().to_vec(), s, &[1.0]))
+    kind.visit(ModesAt { p, op, beta, a })
+}
+
+/// [`modes_at`] for one model.
+struct ModesAt<'a> {
+    p: &'a CaseProperties,
+    op: OperatingPointKind,
+    beta: f64,
+    a: &'a Assumptions,
+}
+
+impl ModelVisitor for ModesAt<'_> {
+    type Output = Result<ModalPoint, StudyError>;
+
+    fn visit<M, const N: usize, const C: usize, const K: usize>(self) -> Self::Output
+    where
+        M: CaseModel<N, C, K>,
+    {
+        let params = M::parameters(self.p, self.beta, self.a);
+        let mut q0 = M::operating_point(self.p);
+        if self.op == OperatingPointKind::Equilibrium {
+            q0 = static_equilibrium::<M, N, C, K>(&params, q0)
+                .map_err(|e| StudyError::Statics(e.into()))?
+                .q;
         }
-        ModelKind::FourDof => {
-            let params = p.head_neck4(beta, a);
-            let mut q0 = p.operating_point();
-            if op == OperatingPointKind::Equilibrium {
-                q0 = static_equilibrium::<HeadNeck4, 4, 3, 6>(&params, q0)
-                    .map_err(|e| StudyError::Statics(e.into()))?
-                    .q;
-            }
-            let s = stability(&HeadNeck4::linearize(&params, &q0), &HeadNeck4::COORDINATES)
-                .map_err(StudyError::Analysis)?;
-            let mut relative = [0.0; 4];
-            relative[HeadNeck4::Q_THETA_H] = 1.0;
-            relative[HeadNeck4::Q_THETA_N] = -1.0;
-            Ok(modal_point(beta, q0.as_slice().to_vec(), s, &relative))
-        }
-        ModelKind::SixDof => {
-            let params = p.head_neck6(beta, a);
-            let mut q0 = p.operating_point6();
-            if op == OperatingPointKind::Equilibrium {
-                q0 = static_equilibrium::<HeadNeck6, 6, 3, 6>(&params, q0)
-                    .map_err(|e| StudyError::Statics(e.into()))?
-                    .q;
-            }
-            let s = stability(&HeadNeck6::linearize(&params, &q0), &HeadNeck6::COORDINATES)
-                .map_err(StudyError::Analysis)?;
-            let mut relative = [0.0; 6];
-            relative[HeadNeck6::Q_THETA_H] = 1.0;
-            relative[HeadNeck6::Q_THETA_N] = -1.0;
-            Ok(modal_point(beta, q0.as_slice().to_vec(), s, &relative))
-        }
+        let s = stability(&M::linearize(&params, &q0), &M::COORDINATES)
+            .map_err(StudyError::Analysis)?;
+        Ok(modal_point(
+            self.beta,
+            q0.as_slice().to_vec(),
+            s,
+            &M::bobbing_weights(),
+        ))
     }
 }
 
@@ -328,6 +356,7 @@ pub fn helmet_dynamics(
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::study::HEAD_BOBBING_FREQUENCY_HZ;
 
     #[test]
     fn one_dof_threshold_and_target_match_closed_forms() {
@@ -363,14 +392,14 @@ mod tests {
     fn four_dof_study_runs_for_every_helmet() {
         let a = Assumptions::default();
         for c in HelmetCase::ALL {
-            let d = match helmet_dynamics(c, ModelKind::FourDof, 5.0, &a) {
+            let d = match helmet_dynamics(c, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &a) {
                 Ok(d) => d,
                 Err(e) => panic!("{c:?}: {e}"),
             };
             assert!(d.beta_min > 0.0);
             assert!(d.at_target.beta > d.beta_min);
             let (_, f) = d.at_target.bobbing.unwrap();
-            assert!((f - 5.0).abs() < 1e-6, "{c:?}: {f}");
+            assert!((f - HEAD_BOBBING_FREQUENCY_HZ).abs() < 1e-6, "{c:?}: {f}");
             assert!(!d.at_table7.is_empty());
         }
     }

@@ -11,4 +11,5 @@ pub mod fit;
 pub mod helmet_study;
 pub mod oneeq;
 pub mod statics;
+pub mod study;
 pub mod units;

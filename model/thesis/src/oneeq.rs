@@ -80,7 +80,14 @@ impl fmt::Display for OneeqError {
     }
 }
 
-impl std::error::Error for OneeqError {}
+impl std::error::Error for OneeqError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            OneeqError::Input(_) => None,
+            OneeqError::Spectra(e) => Some(e),
+        }
+    }
+}
 
 /// The program's time-domain data.
 #[derive(Debug, Clone, PartialEq)]
