@@ -5,8 +5,8 @@
 
 use serde::Deserialize;
 
-use thesis::case::Assumptions;
-use thesis::data::{Aviator, Helmet, HelmetCase, Segment, AVIATOR_50TH};
+use thesis::data::{HelmetCase, Segment};
+use thesis::study::Inputs;
 
 /// Overrides of one Table 5 segment.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -44,7 +44,7 @@ pub struct HelmetFile {
     pub inertia_kg_cm2: Option<[f64; 3]>,
 }
 
-/// Overrides of the assumptions (SI for springs, as documented on [`Assumptions`]).
+/// Overrides of the assumptions (SI for springs, as documented on [`thesis::case::Assumptions`]).
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AssumptionsFile {
@@ -74,23 +74,29 @@ pub struct ParameterFile {
     pub helmets: Option<std::collections::BTreeMap<String, HelmetFile>>,
 }
 
-/// The resolved inputs of a run: assumptions, aviator, and the five helmets.
-#[derive(Debug, Clone)]
-pub struct Inputs {
-    /// Assumptions.
-    pub assumptions: Assumptions,
-    /// Table 5, possibly overridden.
-    pub aviator: Aviator,
-    /// Table 6, possibly overridden, in case order.
-    pub helmets: Vec<Helmet>,
+/// Why a parameter file cannot be used.
+#[derive(Debug)]
+pub enum ConfigError {
+    /// Not TOML, or not the file's layout (an unknown field, a wrong type).
+    Toml(toml::de::Error),
+    /// A value out of range; the message names the field.
+    Invalid(String),
 }
 
-impl Default for Inputs {
-    fn default() -> Self {
-        Inputs {
-            assumptions: Assumptions::default(),
-            aviator: AVIATOR_50TH,
-            helmets: HelmetCase::ALL.iter().map(|c| c.helmet()).collect(),
+impl std::fmt::Display for ConfigError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            ConfigError::Toml(e) => write!(f, "invalid parameter file: {e}"),
+            ConfigError::Invalid(s) => f.write_str(s),
+        }
+    }
+}
+
+impl std::error::Error for ConfigError {
+    fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
+        match self {
+            ConfigError::Toml(e) => Some(e),
+            ConfigError::Invalid(_) => None,
         }
     }
 }
@@ -123,9 +129,13 @@ fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), Str
 }
 
 /// Parses a parameter file and applies it to the thesis's data. Errors name the field.
-pub fn parse(text: &str) -> Result<Inputs, String> {
-    let file: ParameterFile =
-        toml::from_str(text).map_err(|e| format!("invalid parameter file: {e}"))?;
+pub fn parse(text: &str) -> Result<Inputs, ConfigError> {
+    let file: ParameterFile = toml::from_str(text).map_err(ConfigError::Toml)?;
+    apply(file).map_err(ConfigError::Invalid)
+}
+
+/// The thesis's data with the file's overrides, each checked.
+fn apply(file: ParameterFile) -> Result<Inputs, String> {
     let mut inp = Inputs::default();
     if let Some(a) = file.assumptions {
         let s = &mut inp.assumptions;
@@ -169,7 +179,7 @@ pub fn parse(text: &str) -> Result<Inputs, String> {
             let case = HelmetCase::from_name(&name).ok_or_else(|| {
                 format!("unknown helmet `{name}` in [helmets]: expected center, high, front, side or heavy")
             })?;
-            let slot = &mut inp.helmets[case as usize];
+            let slot = inp.helmet_mut(case);
             if let Some(m) = h.mass_kg {
                 if !(m.is_finite() && m > 0.0) {
                     return Err(format!(
@@ -200,18 +210,22 @@ mod tests {
         let i =
             parse("[assumptions]\nbeta_theta_n = 30.0\n[helmets.front]\nmass_kg = 2.5\n").unwrap();
         assert_eq!(i.assumptions.beta_theta_n, 30.0);
-        assert_eq!(i.helmets[HelmetCase::Front as usize].mass_kg, 2.5);
+        assert_eq!(i.helmet(HelmetCase::Front).mass_kg, 2.5);
         assert!(parse("[aviator.head]\nmass_kg = -4.0\n")
             .unwrap_err()
+            .to_string()
             .contains("aviator.head.mass_kg"));
         assert!(parse("[helmets.purple]\nmass_kg = 2.0\n")
             .unwrap_err()
+            .to_string()
             .contains("unknown helmet"));
         assert!(parse("[assumptions]\nbeta_theta = 3\n")
             .unwrap_err()
+            .to_string()
             .contains("unknown field"));
         assert!(parse("this is not toml")
             .unwrap_err()
+            .to_string()
             .contains("invalid parameter file"));
     }
 

@@ -169,40 +169,46 @@ pub struct Table7Row {
     pub dynamic_n_cm: f64,
 }
 
+/// Table 7's treatment of the rows that vary the helmet's CG.
+pub const CENTER_OF_GRAVITY_EFFECTS: &str = "center of gravity effects";
+
+/// Table 7's treatment of the rows that vary the helmet's mass.
+pub const MASS_EFFECTS: &str = "mass effects";
+
 /// Table 7 as printed (the center 2.04 kg helmet appears twice, with 150 and 156).
 pub const TABLE7: [Table7Row; 6] = [
     Table7Row {
-        treatment: "mass effects",
+        treatment: MASS_EFFECTS,
         case: HelmetCase::Center,
         static_n_cm: 33.0,
         dynamic_n_cm: 150.0,
     },
     Table7Row {
-        treatment: "mass effects",
+        treatment: MASS_EFFECTS,
         case: HelmetCase::Heavy,
         static_n_cm: 54.2,
         dynamic_n_cm: 150.0,
     },
     Table7Row {
-        treatment: "center of gravity effects",
+        treatment: CENTER_OF_GRAVITY_EFFECTS,
         case: HelmetCase::Center,
         static_n_cm: 33.0,
         dynamic_n_cm: 156.0,
     },
     Table7Row {
-        treatment: "center of gravity effects",
+        treatment: CENTER_OF_GRAVITY_EFFECTS,
         case: HelmetCase::Front,
         static_n_cm: 58.4,
         dynamic_n_cm: 168.0,
     },
     Table7Row {
-        treatment: "center of gravity effects",
+        treatment: CENTER_OF_GRAVITY_EFFECTS,
         case: HelmetCase::High,
         static_n_cm: 74.0,
         dynamic_n_cm: 159.0,
     },
     Table7Row {
-        treatment: "center of gravity effects",
+        treatment: CENTER_OF_GRAVITY_EFFECTS,
         case: HelmetCase::Side,
         static_n_cm: 49.3,
         dynamic_n_cm: 150.5,

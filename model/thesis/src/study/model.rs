@@ -45,9 +45,9 @@ impl ModelKind {
     /// A one-line description (the command line's help for the value).
     pub fn describe(self) -> &'static str {
         match self {
-            ModelKind::OneDof => "The 1-DOF theta_H model of Section III.",
-            ModelKind::FourDof => "The 4-DOF HeadNeck4 model.",
-            ModelKind::SixDof => "The 6-DOF HeadNeck6 model with lateral bending.",
+            ModelKind::OneDof => "The 1-DOF theta_H model of Section III",
+            ModelKind::FourDof => "The 4-DOF HeadNeck4 model",
+            ModelKind::SixDof => "The 6-DOF HeadNeck6 model with lateral bending",
         }
     }
 

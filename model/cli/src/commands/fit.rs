@@ -1,0 +1,54 @@
+//! `headneck fit`: the 1-DOF model's spring and damping fitted to a measured frequency
+//! response.
+
+use model::analysis::fit::{band_weights, read_frf_csv};
+use model::models::ThetaH1;
+use thesis::fit::{fit_theta_h1_with, ThetaH1FitOptions};
+use thesis::study::Inputs;
+use thesis::units::{n_cm_to_n_m, n_m_to_n_cm};
+
+use super::case_named;
+use crate::args::FitArgs;
+use crate::output::read;
+use crate::CliError;
+
+/// Runs `fit`.
+pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
+    let case = case_named(&a.case)?;
+    let p = inp.case_properties(case)?;
+    let data = read_frf_csv(&read(&a.data, "frequency response")?)
+        .map_err(|e| CliError::context(a.data.display(), e))?;
+    let mut opts = ThetaH1FitOptions {
+        free_gain: a.free_gain,
+        ..ThetaH1FitOptions::default()
+    };
+    if let Some(lo) = a.band_low {
+        opts.fit.weights = Some(band_weights(&data, lo, f64::INFINITY));
+    }
+    let r = fit_theta_h1_with(
+        &p,
+        &inp.assumptions,
+        &data,
+        ThetaH1::CHANNEL_Z,
+        (n_cm_to_n_m(a.beta0), a.zeta0),
+        &opts,
+    )
+    .map_err(CliError::from_source)?;
+    let gain = r.gain.map_or(String::new(), |(g, s)| {
+        format!("input gain: {g:.4} +- {s:.4}\n")
+    });
+    Ok(format!(
+        "fitted 1-DOF theta_H model, case {} ({} points)\nbeta_thetaH = {:.2} +- {:.2} N cm/rad\nzeta = {:.4} +- {:.4}\n{gain}\
+         resonance {:.3} +- {:.3} Hz\nrelative rms residual {:.4}\ntermination: {}\n",
+        case.name(),
+        r.points,
+        n_m_to_n_cm(r.beta),
+        n_m_to_n_cm(r.beta_std),
+        r.zeta,
+        r.zeta_std,
+        r.natural_frequency_hz,
+        r.natural_frequency_std_hz,
+        r.relative_rms,
+        r.termination
+    ))
+}

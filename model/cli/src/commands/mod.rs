@@ -1,0 +1,41 @@
+//! One file per subcommand: each turns its arguments into a study request and formats the
+//! typed result; the shared argument handling is here.
+
+pub mod cases;
+pub mod equations;
+pub mod fit;
+pub mod frf;
+pub mod modes;
+pub mod oneeq;
+pub mod report;
+pub mod simulate;
+pub mod spectra;
+pub mod statics;
+
+use thesis::data::HelmetCase;
+use thesis::study::{HeadSpring, HEAD_BOBBING_FREQUENCY_HZ};
+use thesis::units::n_cm_to_n_m;
+
+use crate::args::CaseArgs;
+use crate::CliError;
+
+/// The case named on the command line.
+pub fn case_named(name: &str) -> Result<HelmetCase, CliError> {
+    HelmetCase::from_name(name).ok_or_else(|| {
+        CliError::msg(format!(
+            "unknown helmet case `{name}`: expected one of center, high (top), front, side, heavy"
+        ))
+    })
+}
+
+/// The head spring of a run: `--beta` (N·cm/rad, checked), or the one for head bobbing at the
+/// thesis's frequency.
+pub fn spring_of(args: &CaseArgs) -> Result<HeadSpring, CliError> {
+    match args.beta {
+        Some(b) if b.is_finite() && b >= 0.0 => Ok(HeadSpring::Given(n_cm_to_n_m(b))),
+        Some(b) => Err(CliError::msg(format!(
+            "--beta must be finite and >= 0, got {b}"
+        ))),
+        None => Ok(HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ)),
+    }
+}

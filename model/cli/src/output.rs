@@ -1,0 +1,55 @@
+//! Files and the terminal: reading inputs, writing tables as CSV/JSON, progress bars.
+
+use std::path::Path;
+
+use crate::args::OutputArgs;
+use crate::table::Table;
+use crate::CliError;
+
+/// Reads a text file, naming `what` and the path in the error.
+pub fn read(path: &Path, what: &str) -> Result<String, CliError> {
+    std::fs::read_to_string(path)
+        .map_err(|e| CliError::context(format!("cannot read {what} `{}`", path.display()), e))
+}
+
+/// Writes a file, naming it in the error.
+pub fn write(path: &Path, text: &str) -> Result<(), CliError> {
+    std::fs::write(path, text)
+        .map_err(|e| CliError::context(format!("cannot write `{}`", path.display()), e))
+}
+
+/// Writes `table` where `out` asks for it and returns its terminal rendering.
+pub fn emit(table: &Table, out: &OutputArgs) -> Result<String, CliError> {
+    write_files(table, out)?;
+    Ok(table.render())
+}
+
+/// Writes `table` where `out` asks for it (CSV and/or JSON).
+pub fn write_files(table: &Table, out: &OutputArgs) -> Result<(), CliError> {
+    if let Some(p) = &out.csv {
+        write(p, &table.csv())?;
+    }
+    if let Some(p) = &out.json {
+        write(p, &table.json())?;
+    }
+    Ok(())
+}
+
+/// A progress bar of `len` steps (a spinner for `None`) on stderr, hidden when quiet or when
+/// stderr is not a terminal.
+pub fn progress(quiet: bool, len: Option<u64>, msg: &'static str) -> indicatif::ProgressBar {
+    use std::io::IsTerminal;
+    if quiet || !std::io::stderr().is_terminal() {
+        return indicatif::ProgressBar::hidden();
+    }
+    let pb = match len {
+        Some(n) => indicatif::ProgressBar::new(n),
+        None => {
+            let pb = indicatif::ProgressBar::new_spinner();
+            pb.enable_steady_tick(std::time::Duration::from_millis(100));
+            pb
+        }
+    };
+    pb.set_message(msg);
+    pb
+}
