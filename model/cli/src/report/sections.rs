@@ -425,11 +425,12 @@ fn random_table(run: &TimeHistory) -> Table {
     let mut t = Table::new(&["time_s", "theta_h_deviation_rad", "head_ax_m_s2"]);
     let th = run.deviation(HeadNeck4::Q_THETA_H);
     let traj = &run.trajectory;
-    for k in 0..traj.len() {
-        let ax = traj.outputs[k].acceleration[HeadNeck4::OUTPUT_HEAD_X];
+    let samples = traj.time.iter().zip(&th).zip(&traj.outputs);
+    for ((time, th), out) in samples {
+        let ax = out.acceleration[HeadNeck4::OUTPUT_HEAD_X];
         t.push(vec![
-            num(traj.time[k], 3),
-            format!("{:.6e}", th[k]),
+            num(*time, 3),
+            format!("{th:.6e}"),
             format!("{ax:.6e}"),
         ]);
     }

@@ -1,0 +1,220 @@
+//! Drawing with plotters' SVG backend: frame, grid, ticks, series, markers and legend.
+
+use super::*;
+
+pub(super) fn drawing_error(e: impl fmt::Display) -> PlotError {
+    PlotError::Drawing(e.to_string())
+}
+
+pub(super) fn draw(
+    svg: &mut String,
+    chart: &Chart,
+    series: &[Prepared],
+    clipped: &[Vec<Vec<(f64, f64)>>],
+    layout: &Layout,
+) -> Result<(), PlotError> {
+    let root = SVGBackend::with_string(svg, (chart.width, chart.height)).into_drawing_area();
+    root.fill(&WHITE).map_err(drawing_error)?;
+
+    if !chart.title.is_empty() {
+        let style = TextStyle::from((FONT, TITLE_SIZE).into_font())
+            .color(&BLACK)
+            .pos(Pos::new(HPos::Center, VPos::Top));
+        // Centred over the plot, but kept inside the picture.
+        let width = f64::from(chart.width);
+        let title = fit_text(&chart.title, TITLE_SIZE, width - 16.0);
+        let half = 0.5 * text_width(&title, TITLE_SIZE);
+        let centre = (0.5 * (layout.plot.x0 + layout.plot.x1))
+            .min(width - 8.0 - half)
+            .max(8.0 + half);
+        root.draw_text(&title, &style, (centre.round() as i32, 12))
+            .map_err(drawing_error)?;
+    }
+
+    let mut context = ChartBuilder::on(&root)
+        .margin_top(layout.top as u32)
+        .margin_right(layout.right as u32)
+        .margin_left(MARGIN_LEFT as u32)
+        .margin_bottom(layout.bottom as u32)
+        .x_label_area_size(layout.bottom_area as u32)
+        .y_label_area_size(layout.left_area as u32)
+        .build_cartesian_2d(layout.x_axis.clone(), layout.y_axis.clone())
+        .map_err(drawing_error)?;
+
+    let tick_font = TextStyle::from((FONT, TICK_SIZE).into_font()).color(&BLACK);
+    let desc_font = TextStyle::from((FONT, DESC_SIZE).into_font()).color(&BLACK);
+    context
+        .configure_mesh()
+        .x_labels(layout.x_axis.major.len().max(1))
+        .y_labels(layout.y_axis.major.len().max(1))
+        .x_desc(fit_text(
+            &chart.x_label,
+            DESC_SIZE,
+            layout.plot.x1 - layout.plot.x0,
+        ))
+        .y_desc(fit_text(
+            &chart.y_label,
+            DESC_SIZE,
+            layout.plot.y1 - layout.plot.y0,
+        ))
+        .label_style(tick_font)
+        .axis_desc_style(desc_font)
+        .bold_line_style(RGBColor(208, 208, 208).stroke_width(1))
+        .light_line_style(RGBColor(238, 238, 238).stroke_width(1))
+        .axis_style(BLACK.stroke_width(1))
+        .draw()
+        .map_err(drawing_error)?;
+
+    // Frame the plot area: the mesh draws the left and bottom axes just outside it (at
+    // x = start - 1 and y = end); the frame runs along them and closes the box.
+    let (xs, ys) = context.plotting_area().get_pixel_range();
+    let frame = [
+        (xs.start - 1, ys.start - 1),
+        (xs.end, ys.start - 1),
+        (xs.end, ys.end),
+        (xs.start - 1, ys.end),
+        (xs.start - 1, ys.start - 1),
+    ];
+    root.draw(&PathElement::new(frame.to_vec(), BLACK.stroke_width(1)))
+        .map_err(drawing_error)?;
+
+    for (s, pieces) in series.iter().zip(clipped) {
+        for piece in pieces {
+            let mut pixels: Vec<(i32, i32)> =
+                piece.iter().map(|p| context.backend_coord(p)).collect();
+            pixels.dedup();
+            draw_piece(&root, s, &pixels)?;
+        }
+    }
+
+    draw_legend(&root, series, layout, (xs, ys), (chart.width, chart.height))?;
+    root.present().map_err(drawing_error)?;
+    Ok(())
+}
+
+pub(super) fn line_style(colour: RGBColor) -> ShapeStyle {
+    colour.stroke_width(LINE_WIDTH)
+}
+
+/// Draws one clipped polyline (pixels) of `s`, or its markers.
+pub(super) fn draw_piece(
+    root: &DrawingArea<SVGBackend, Shift>,
+    s: &Prepared,
+    pixels: &[(i32, i32)],
+) -> Result<(), PlotError> {
+    let style = line_style(s.colour);
+    match s.style {
+        Style::Points => {
+            for &p in pixels {
+                draw_marker(root, s.marker, s.colour, p)?;
+            }
+            Ok(())
+        }
+        _ if pixels.len() == 1 => root
+            .draw(&Circle::new(pixels[0], 2, s.colour.filled()))
+            .map_err(drawing_error),
+        Style::Solid => root
+            .draw(&PathElement::new(pixels.to_vec(), style))
+            .map_err(drawing_error),
+        Style::Dashed => root
+            .draw(&DashedPathElement::new(pixels.iter().copied(), 9, 5, style))
+            .map_err(drawing_error),
+        Style::Dotted => root
+            .draw(&DashedPathElement::new(pixels.iter().copied(), 2, 4, style))
+            .map_err(drawing_error),
+    }
+}
+
+/// A marker of shape `marker % 5` (circle, square, triangle, diamond, cross) at `(x, y)`.
+pub(super) fn draw_marker(
+    root: &DrawingArea<SVGBackend, Shift>,
+    marker: usize,
+    colour: RGBColor,
+    (x, y): (i32, i32),
+) -> Result<(), PlotError> {
+    let r = MARKER_RADIUS;
+    let fill = colour.filled();
+    let result = match marker % 5 {
+        0 => root.draw(&Circle::new((x, y), r, fill)),
+        1 => root.draw(&Rectangle::new(
+            [(x - r + 1, y - r + 1), (x + r - 1, y + r - 1)],
+            fill,
+        )),
+        2 => root.draw(&Polygon::new(
+            vec![(x, y - r - 1), (x + r, y + r - 1), (x - r, y + r - 1)],
+            fill,
+        )),
+        3 => root.draw(&Polygon::new(
+            vec![
+                (x, y - r - 1),
+                (x + r + 1, y),
+                (x, y + r + 1),
+                (x - r - 1, y),
+            ],
+            fill,
+        )),
+        _ => root
+            .draw(&PathElement::new(
+                vec![(x - r, y - r), (x + r, y + r)],
+                line_style(colour),
+            ))
+            .and_then(|()| {
+                root.draw(&PathElement::new(
+                    vec![(x - r, y + r), (x + r, y - r)],
+                    line_style(colour),
+                ))
+            }),
+    };
+    result.map_err(drawing_error)
+}
+
+pub(super) fn draw_legend(
+    root: &DrawingArea<SVGBackend, Shift>,
+    series: &[Prepared],
+    layout: &Layout,
+    (xs, ys): (Range<i32>, Range<i32>),
+    (width, height): (u32, u32),
+) -> Result<(), PlotError> {
+    let grid = layout.grid;
+    let (w, h) = (grid.width, grid.height);
+    let (x0, y0) = match layout.legend {
+        LegendPlace::Hidden => return Ok(()),
+        LegendPlace::Inside(corner) => {
+            let r = legend_rect(layout, corner);
+            (r.x0.round() as i32, r.y0.round() as i32)
+        }
+        LegendPlace::Beside => (xs.end + 2 * LEGEND_INSET, ys.start),
+        LegendPlace::Below => {
+            let centre = (xs.start + xs.end) / 2;
+            let x0 = (centre - w / 2).clamp(4, (width as i32 - w - 4).max(4));
+            (x0, height as i32 - MARGIN_BOTTOM as i32 - h)
+        }
+    };
+    root.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        WHITE.mix(0.9).filled(),
+    ))
+    .map_err(drawing_error)?;
+    root.draw(&Rectangle::new(
+        [(x0, y0), (x0 + w, y0 + h)],
+        RGBColor(150, 150, 150).stroke_width(1),
+    ))
+    .map_err(drawing_error)?;
+    let font = TextStyle::from((FONT, LEGEND_SIZE).into_font())
+        .color(&BLACK)
+        .pos(Pos::new(HPos::Left, VPos::Center));
+    for (i, s) in legend_entries(series).enumerate() {
+        let (row, column) = ((i / grid.columns) as i32, (i % grid.columns) as i32);
+        let y = y0 + LEGEND_PAD + LEGEND_ROW * row + (LEGEND_ROW - 4) / 2;
+        let sx0 = x0 + LEGEND_PAD + column * (grid.column_width + LEGEND_COLUMN_GAP);
+        let sx1 = sx0 + LEGEND_SAMPLE;
+        if s.style == Style::Points {
+            draw_marker(root, s.marker, s.colour, ((sx0 + sx1) / 2, y))?;
+        } else {
+            draw_piece(root, s, &[(sx0, y), (sx1, y)])?;
+        }
+        root.draw_text(&s.label, &font, (sx1 + 8, y))
+            .map_err(drawing_error)?;
+    }
+    Ok(())
+}
