@@ -24,15 +24,16 @@ const GRID_POINTS: usize = 491;
 const EAR_CANAL_SHIFTS_CM: [(f64, f64); 5] =
     [(0.0, 0.0), (-2.0, 0.0), (2.0, 0.0), (0.0, -2.0), (0.0, 2.0)];
 
-/// How ONEEQ's inputs were entered, as the document says it.
-const ENTRIES: [(Entry, &str, &str); 2] = [
-    (
-        Entry::AsPrompted,
-        "as prompted (cm, kg cm^2)",
-        "as prompted",
-    ),
-    (Entry::Metres, "LH in m, IYYP in kg m^2", "in metres"),
-];
+/// The two ways ONEEQ's inputs are entered, in the document's order.
+const ENTRIES: [Entry; 2] = [Entry::AsPrompted, Entry::Metres];
+
+/// How ONEEQ's inputs were entered: the table's wording and the prose's.
+fn entry_labels(e: Entry) -> (&'static str, &'static str) {
+    match e {
+        Entry::AsPrompted => ("as prompted (cm, kg cm^2)", "as prompted"),
+        Entry::Metres => ("LH in m, IYYP in kg m^2", "in metres"),
+    }
+}
 
 const STATICS_FINDING: &str = "\n**Finding.** Table 7's static values do not reproduce under any \
     of these readings. The stated condition beta theta_H0 = m_H L_H g sin theta_H0 gives about \
@@ -274,12 +275,13 @@ fn oneeq(inputs: &Inputs) -> String {
          A22 - B22/omega^2 root Hz | DENOM changes sign for f in Hz | largest Im H at Hz |\n\
          |---|---:|---|---:|---|---:|\n",
     );
-    for run in oneeq_runs(inputs, &ENTRIES.map(|e| e.0)).unwrap() {
+    for run in oneeq_runs(inputs, &ENTRIES).unwrap() {
         s.push_str(&oneeq_row(&run));
     }
     let center = first_table7_row(HelmetCase::Center).unwrap();
     let mass = inputs.helmet(HelmetCase::Center).mass_kg;
-    for (entry, _, entered) in ENTRIES {
+    for entry in ENTRIES {
+        let (_, entered) = entry_labels(entry);
         let run = oneeq_run(inputs, center, entry).unwrap();
         s.push_str(&format!(
             "\nONEEQ's output table, center {mass} kg helmet, BTHETH = {}, entered {entered}:\n\n\
@@ -292,10 +294,7 @@ fn oneeq(inputs: &Inputs) -> String {
 }
 
 fn oneeq_row(run: &OneeqRun) -> String {
-    let entry = ENTRIES
-        .iter()
-        .find(|e| e.0 == run.entry)
-        .map_or("", |e| e.1);
+    let (entry, _) = entry_labels(run.entry);
     let band = run
         .sign_change_band()
         .map_or("never".into(), |(a, b)| format!("{a:.1}-{b:.1}"));

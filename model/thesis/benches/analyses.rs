@@ -9,19 +9,27 @@ use model::models::HeadNeck4;
 use std::hint::black_box;
 use thesis::case::{properties, Assumptions};
 use thesis::data::HelmetCase;
-use thesis::helmet_study::{beta_for_frequency, ModelKind};
+use thesis::helmet_study::beta_for_frequency;
+use thesis::study::{ModelKind, HEAD_BOBBING_FREQUENCY_HZ, THESIS_MODAL_DAMPING_RATIO};
 
 fn analyses(c: &mut Criterion) {
     let a = Assumptions::default();
     let props = properties(HelmetCase::Center, &a).unwrap();
-    let beta = beta_for_frequency(&props, ModelKind::FourDof, 5.0, &a)
+    let beta = beta_for_frequency(&props, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &a)
         .unwrap()
         .beta;
     let p = props.head_neck4(beta, &a);
     let q0 = props.operating_point();
     let lin = HeadNeck4::linearize(&p, &q0);
-    let damping =
-        damping_matrix(&lin.m0, &lin.c0, &lin.k0, Damping::Modal { ratio: 0.19 }).unwrap();
+    let damping = damping_matrix(
+        &lin.m0,
+        &lin.c0,
+        &lin.k0,
+        Damping::Modal {
+            ratio: THESIS_MODAL_DAMPING_RATIO,
+        },
+    )
+    .unwrap();
     let grid = linear_grid(0.1, 30.0, 10_000);
     let mut g = c.benchmark_group("head_neck4");
     g.bench_function("linearize_and_undamped_modes", |b| {

@@ -366,15 +366,16 @@ mod tests {
         let gravity = m * a.gravity * p.len_h * p.theta_h0.cos();
         let b = stability_threshold(&p, ModelKind::OneDof, &a).unwrap();
         assert!((b - gravity).abs() < 1e-8 * gravity, "{b} vs {gravity}");
-        let t = beta_for_frequency(&p, ModelKind::OneDof, 5.0, &a).unwrap();
-        let w = 2.0 * std::f64::consts::PI * 5.0;
+        let f = HEAD_BOBBING_FREQUENCY_HZ;
+        let t = beta_for_frequency(&p, ModelKind::OneDof, f, &a).unwrap();
+        let w = 2.0 * std::f64::consts::PI * f;
         let exact = w * w * (m * p.len_h.powi(2) + p.head_helmet.inertia_cg[(1, 1)]) + gravity;
         assert!(
             (t.beta - exact).abs() < 1e-8 * exact,
             "{} vs {exact}",
             t.beta
         );
-        assert!((t.bobbing.unwrap().1 - 5.0).abs() < 1e-9);
+        assert!((t.bobbing.unwrap().1 - f).abs() < 1e-9);
     }
 
     #[test]

@@ -161,14 +161,28 @@ mod tests {
         let inputs = Inputs::default();
         for model in ModelKind::ALL {
             let spring = HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ);
-            let m = case_modes(&inputs, HelmetCase::Front, model, spring, 0.19).unwrap();
+            let m = case_modes(
+                &inputs,
+                HelmetCase::Front,
+                model,
+                spring,
+                THESIS_MODAL_DAMPING_RATIO,
+            )
+            .unwrap();
             assert!(m.point.is_stable() && m.beta > m.threshold, "{model:?}");
             assert_eq!(m.damped.len(), m.point.frequencies_hz.len());
             for d in &m.damped {
                 assert!((d.ratio - THESIS_MODAL_DAMPING_RATIO).abs() < 1e-9, "{d:?}");
             }
             let low = HeadSpring::Given(0.5 * m.threshold);
-            let u = case_modes(&inputs, HelmetCase::Front, model, low, 0.19).unwrap();
+            let u = case_modes(
+                &inputs,
+                HelmetCase::Front,
+                model,
+                low,
+                THESIS_MODAL_DAMPING_RATIO,
+            )
+            .unwrap();
             assert!(!u.point.is_stable() && u.damped.is_empty(), "{model:?}");
         }
     }

@@ -39,7 +39,7 @@ impl OneeqRun {
             .filter(|(_, changes)| **changes)
             .map(|(f, _)| *f);
         let first = band.next()?;
-        Some((first, band.last().unwrap_or(first)))
+        Some((first, band.next_back().unwrap_or(first)))
     }
 
     /// The resonance of the program's response formula, Hz, if `B22 > 0`.

@@ -235,7 +235,7 @@ mod tests {
                 HelmetCase::Center,
                 model,
                 spring,
-                0.19,
+                THESIS_MODAL_DAMPING_RATIO,
                 axis,
                 &grid,
             )
