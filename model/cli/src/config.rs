@@ -5,7 +5,8 @@
 
 use serde::Deserialize;
 
-use thesis::data::{HelmetCase, Segment};
+use thesis::case::Assumptions;
+use thesis::data::{Aviator, Helmet, HelmetCase, Segment};
 use thesis::study::Inputs;
 
 /// Overrides of one Table 5 segment.
@@ -137,68 +138,84 @@ pub fn parse(text: &str) -> Result<Inputs, ConfigError> {
 /// The thesis's data with the file's overrides, each checked.
 fn apply(file: ParameterFile) -> Result<Inputs, String> {
     let mut inp = Inputs::default();
-    if let Some(a) = file.assumptions {
-        let s = &mut inp.assumptions;
-        if let Some(v) = a.ear_canal_cm {
-            check_finite("assumptions.ear_canal_cm", &v)?;
-            s.ear_canal_cm = v;
-        }
-        if let Some(v) = a.neck_inertia {
-            s.neck_inertia = v;
-        }
-        for (name, src, dst) in [
-            ("beta_theta_n", a.beta_theta_n, &mut s.beta_theta_n),
-            ("beta_phi_n", a.beta_phi_n, &mut s.beta_phi_n),
-            ("beta_phi_h", a.beta_phi_h, &mut s.beta_phi_h),
-            ("gravity", a.gravity, &mut s.gravity),
-        ] {
-            if let Some(v) = src {
-                if !(v.is_finite() && v >= 0.0) {
-                    return Err(format!(
-                        "assumptions.{name} must be finite and >= 0, found {v}"
-                    ));
-                }
-                *dst = v;
-            }
-        }
+    if let Some(a) = &file.assumptions {
+        apply_assumptions(&mut inp.assumptions, a)?;
     }
-    if let Some(av) = file.aviator {
-        if let Some(n) = &av.neck {
-            apply_segment(&mut inp.aviator.neck, n, "neck")?;
-        }
-        if let Some(h) = &av.head {
-            apply_segment(&mut inp.aviator.head, h, "head")?;
-        }
-        if let Some(p) = av.pivot_cm {
-            check_finite("aviator.pivot_cm", &p)?;
-            inp.aviator.pivot_cm = p;
-        }
+    if let Some(av) = &file.aviator {
+        apply_aviator(&mut inp.aviator, av)?;
     }
-    if let Some(helmets) = file.helmets {
-        for (name, h) in helmets {
-            let case = HelmetCase::from_name(&name).ok_or_else(|| {
-                format!("unknown helmet `{name}` in [helmets]: expected center, high, front, side or heavy")
-            })?;
-            let slot = inp.helmet_mut(case);
-            if let Some(m) = h.mass_kg {
-                if !(m.is_finite() && m > 0.0) {
-                    return Err(format!(
-                        "helmets.{name}.mass_kg must be positive, found {m}"
-                    ));
-                }
-                slot.mass_kg = m;
-            }
-            if let Some(c) = h.cg_cm {
-                check_finite(&format!("helmets.{name}.cg_cm"), &c)?;
-                slot.cg_cm = c;
-            }
-            if let Some(i) = h.inertia_kg_cm2 {
-                check_finite(&format!("helmets.{name}.inertia_kg_cm2"), &i)?;
-                slot.inertia_kg_cm2 = i;
-            }
-        }
+    for (name, h) in file.helmets.iter().flatten() {
+        let case = HelmetCase::from_name(name).ok_or_else(|| {
+            format!(
+                "unknown helmet `{name}` in [helmets]: expected center, high, front, side or heavy"
+            )
+        })?;
+        apply_helmet(inp.helmet_mut(case), h, name)?;
     }
     Ok(inp)
+}
+
+/// `[assumptions]`: the ear-canal point, the neck inertia switch, the springs and gravity.
+fn apply_assumptions(s: &mut Assumptions, a: &AssumptionsFile) -> Result<(), String> {
+    if let Some(v) = a.ear_canal_cm {
+        check_finite("assumptions.ear_canal_cm", &v)?;
+        s.ear_canal_cm = v;
+    }
+    if let Some(v) = a.neck_inertia {
+        s.neck_inertia = v;
+    }
+    for (name, src, dst) in [
+        ("beta_theta_n", a.beta_theta_n, &mut s.beta_theta_n),
+        ("beta_phi_n", a.beta_phi_n, &mut s.beta_phi_n),
+        ("beta_phi_h", a.beta_phi_h, &mut s.beta_phi_h),
+        ("gravity", a.gravity, &mut s.gravity),
+    ] {
+        if let Some(v) = src {
+            if !(v.is_finite() && v >= 0.0) {
+                return Err(format!(
+                    "assumptions.{name} must be finite and >= 0, found {v}"
+                ));
+            }
+            *dst = v;
+        }
+    }
+    Ok(())
+}
+
+/// `[aviator]`: Table 5's neck, head and pivot.
+fn apply_aviator(av: &mut Aviator, f: &AviatorFile) -> Result<(), String> {
+    if let Some(n) = &f.neck {
+        apply_segment(&mut av.neck, n, "neck")?;
+    }
+    if let Some(h) = &f.head {
+        apply_segment(&mut av.head, h, "head")?;
+    }
+    if let Some(p) = f.pivot_cm {
+        check_finite("aviator.pivot_cm", &p)?;
+        av.pivot_cm = p;
+    }
+    Ok(())
+}
+
+/// `[helmets.<name>]`: one of Table 6's helmets.
+fn apply_helmet(slot: &mut Helmet, h: &HelmetFile, name: &str) -> Result<(), String> {
+    if let Some(m) = h.mass_kg {
+        if !(m.is_finite() && m > 0.0) {
+            return Err(format!(
+                "helmets.{name}.mass_kg must be positive, found {m}"
+            ));
+        }
+        slot.mass_kg = m;
+    }
+    if let Some(c) = h.cg_cm {
+        check_finite(&format!("helmets.{name}.cg_cm"), &c)?;
+        slot.cg_cm = c;
+    }
+    if let Some(i) = h.inertia_kg_cm2 {
+        check_finite(&format!("helmets.{name}.inertia_kg_cm2"), &i)?;
+        slot.inertia_kg_cm2 = i;
+    }
+    Ok(())
 }
 
 #[cfg(test)]

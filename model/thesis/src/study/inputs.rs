@@ -46,3 +46,21 @@ impl Inputs {
             .map_err(|source| StudyError::Case { case, source })
     }
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::combine::PropertyError;
+    use std::error::Error;
+
+    #[test]
+    fn a_non_physical_helmet_names_its_case_and_keeps_the_cause() {
+        let mut inputs = Inputs::default();
+        inputs.helmet_mut(HelmetCase::Side).mass_kg = -1.0;
+        assert!(inputs.case_properties(HelmetCase::Center).is_ok());
+        let e = inputs.case_properties(HelmetCase::Side).unwrap_err();
+        assert!(e.to_string().starts_with("helmet case `side`: "), "{e}");
+        let cause = e.source().expect("the property error");
+        assert_eq!(cause.to_string(), PropertyError::Mass(-1.0).to_string());
+    }
+}
