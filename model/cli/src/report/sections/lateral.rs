@@ -1,6 +1,19 @@
 //! The lateral section: the 6-DOF model under base y acceleration.
 
-use super::*;
+use model::models::HeadNeck6;
+use thesis::data::HelmetCase;
+use thesis::study::{
+    case_response, tuned_case, Axis, HeadSpring, Inputs, ModelKind, HEAD_BOBBING_FREQUENCY_HZ,
+    THESIS_MODAL_DAMPING_RATIO,
+};
+use thesis::units::n_m_to_n_cm;
+
+use super::frequency_list;
+use crate::plot::Style;
+use crate::report::charts::{chart, series};
+use crate::report::page::Page;
+use crate::table::{num, Table};
+use crate::CliError;
 
 const LATERAL: &str = include_str!("../templates/lateral.html");
 

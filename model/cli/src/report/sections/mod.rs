@@ -8,23 +8,12 @@ mod sagittal;
 mod time_histories;
 
 use model::analysis::frf::linear_grid;
-use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationOptions};
-use model::analysis::spectra::band_limited_noise;
-use model::models::{HeadNeck4, HeadNeck6};
-use thesis::data::{HelmetCase, CENTER_OF_GRAVITY_EFFECTS};
-use thesis::oneeq::Entry;
-use thesis::study::{
-    case_response, first_table7_row, oneeq_run, oneeq_runs, time_history, tuned_case, Axis,
-    CaseResponse, HeadSpring, Inputs, ModelKind, OneeqRun, TimeHistory, TunedCase,
-    HEAD_BOBBING_FREQUENCY_HZ, RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO,
-};
-use thesis::units::{n_m_to_n_cm, STANDARD_GRAVITY};
+use thesis::data::HelmetCase;
+use thesis::study::{Inputs, RESPONSE_BAND_HZ};
 
-use super::charts::{chart, normalised, series};
 use super::page::Page;
 use crate::commands;
-use crate::plot::{Chart, Style};
-use crate::table::{num, Table};
+use crate::table::num;
 use crate::CliError;
 
 const PROPERTIES: &str = include_str!("../templates/properties.html");

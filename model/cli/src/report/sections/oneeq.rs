@@ -1,6 +1,14 @@
 //! The ONEEQ.FOR section: where the program's denominator changes sign, per Table 7 row.
 
-use super::*;
+use thesis::data::CENTER_OF_GRAVITY_EFFECTS;
+use thesis::oneeq::Entry;
+use thesis::study::{oneeq_runs, Inputs};
+
+use crate::plot::Style;
+use crate::report::charts::{chart, series};
+use crate::report::page::Page;
+use crate::table::{num, Table};
+use crate::CliError;
 
 const ONEEQ: &str = include_str!("../templates/oneeq.html");
 

@@ -2,7 +2,21 @@
 //! consistent 1-DOF and 4-DOF models (Figures 3 and 4), their modes, and the head's
 //! vertical transmissibility.
 
-use super::*;
+use nalgebra::Complex;
+use thesis::data::HelmetCase;
+use thesis::oneeq::{Entry, OneeqRow};
+use thesis::study::{
+    case_response, first_table7_row, oneeq_run, tuned_case, Axis, CaseResponse, HeadSpring, Inputs,
+    ModelKind, OneeqRun, TunedCase, HEAD_BOBBING_FREQUENCY_HZ, THESIS_MODAL_DAMPING_RATIO,
+};
+use thesis::units::n_m_to_n_cm;
+
+use super::frequency_list;
+use crate::plot::{Chart, Style};
+use crate::report::charts::{chart, normalised, series};
+use crate::report::page::Page;
+use crate::table::{num, Table};
+use crate::CliError;
 
 const FREQUENCY_RESPONSE: &str = include_str!("../templates/frequency_response.html");
 const MODES: &str = include_str!("../templates/modes.html");
@@ -72,10 +86,7 @@ pub(super) fn frequency_responses(
 }
 
 /// ONEEQ's excitation frequencies (x 10) from the first plotted one, with `value` of each line.
-fn oneeq_points(
-    run: &OneeqRun,
-    value: impl Fn(&thesis::oneeq::OneeqRow) -> f64,
-) -> (Vec<f64>, Vec<f64>) {
+fn oneeq_points(run: &OneeqRun, value: impl Fn(&OneeqRow) -> f64) -> (Vec<f64>, Vec<f64>) {
     run.rows
         .iter()
         .filter(|r| r.frequency >= ONEEQ_FIRST_PLOTTED_HZ)
@@ -84,10 +95,7 @@ fn oneeq_points(
 }
 
 /// The frequencies of a response x 10 and `value` of its theta_H response.
-fn flexion_points(
-    r: &CaseResponse,
-    value: impl Fn(&nalgebra::Complex<f64>) -> f64,
-) -> (Vec<f64>, Vec<f64>) {
+fn flexion_points(r: &CaseResponse, value: impl Fn(&Complex<f64>) -> f64) -> (Vec<f64>, Vec<f64>) {
     let x = r
         .frequency_hz
         .iter()

@@ -1,7 +1,18 @@
 //! The time-history section: the nonlinear 4-DOF model under a base sine and random base
 //! acceleration, fore-aft.
 
-use super::*;
+use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationOptions};
+use model::analysis::spectra::band_limited_noise;
+use model::models::HeadNeck4;
+use thesis::data::HelmetCase;
+use thesis::study::{time_history, HeadSpring, Inputs, TimeHistory, HEAD_BOBBING_FREQUENCY_HZ};
+use thesis::units::STANDARD_GRAVITY;
+
+use crate::plot::{Chart, Style};
+use crate::report::charts::{chart, series};
+use crate::report::page::Page;
+use crate::table::{num, Table};
+use crate::CliError;
 
 const TIME_HISTORIES: &str = include_str!("../templates/time_histories.html");
 
