@@ -1,7 +1,7 @@
 //! The chart model: what a caller describes (series, styles, colours, ranges) and why it
 //! cannot be drawn.
 
-use super::*;
+use std::fmt;
 
 /// The Okabe-Ito colour-blind-friendly palette, in the order series use it: blue, vermillion,
 /// bluish green, reddish purple, orange, sky blue, black, yellow (last: it is faint on white).

@@ -1,7 +1,11 @@
 //! Data preparation: series reduced to finite runs in plot space, the shown ranges, and
 //! clipping to the plot area.
 
-use super::*;
+use plotters::prelude::RGBColor;
+
+use super::chart::{Axis, Chart, Colour, PlotError, Style, PALETTE};
+use super::layout::MARGIN_LEFT;
+use super::text::{fit_text, LEGEND_PAD, LEGEND_SAMPLE, LEGEND_SIZE};
 
 /// A series reduced to what is drawn: its finite runs of points in plot space (x, and y or
 /// log10 y), colour, marker and style.

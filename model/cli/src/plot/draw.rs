@@ -1,6 +1,22 @@
 //! Drawing with plotters' SVG backend: frame, grid, ticks, series, markers and legend.
 
-use super::*;
+use std::fmt;
+use std::ops::Range;
+
+use plotters::coord::Shift;
+use plotters::element::DashedPathElement;
+use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
+
+use super::chart::{Chart, PlotError, Style};
+use super::data::Prepared;
+use super::layout::{
+    legend_entries, legend_rect, Layout, LegendPlace, LEGEND_COLUMN_GAP, MARGIN_BOTTOM, MARGIN_LEFT,
+};
+use super::text::{
+    fit_text, text_width, DESC_SIZE, FONT, LEGEND_INSET, LEGEND_PAD, LEGEND_ROW, LEGEND_SAMPLE,
+    LEGEND_SIZE, LINE_WIDTH, MARKER_RADIUS, TICK_SIZE, TITLE_SIZE,
+};
 
 pub(super) fn drawing_error(e: impl fmt::Display) -> PlotError {
     PlotError::Drawing(e.to_string())

@@ -1,7 +1,13 @@
 //! Layout: where the legend goes (a corner that covers the fewest data, or beside or below
 //! the plot) and the pixel areas that result.
 
-use super::*;
+use super::chart::{Chart, Style};
+use super::data::{clip_segment, Prepared, Rect};
+use super::text::{
+    px, text_width, DESC_SIZE, LEGEND_INSET, LEGEND_PAD, LEGEND_ROW, LEGEND_SAMPLE, LEGEND_SIZE,
+    MARKER_RADIUS, TICK_LABEL_GAP, TICK_SIZE, TITLE_SIZE,
+};
+use super::ticks::{linear_ticks, log_ticks, Along, AxisSpec};
 
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub(super) enum Corner {

@@ -43,22 +43,9 @@ mod text;
 mod ticks;
 
 pub use chart::{Axis, Chart, Colour, PlotError, Series, Style, PALETTE};
-use data::*;
-// Explicit: plotters' prelude (a glob import too) has its own `Rect`.
-use data::Rect;
-use draw::*;
-use layout::*;
-use text::*;
-use ticks::*;
-
-use std::fmt;
-use std::ops::Range;
-
-use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
-use plotters::coord::Shift;
-use plotters::element::DashedPathElement;
-use plotters::prelude::*;
-use plotters::style::text_anchor::{HPos, Pos, VPos};
+use data::{clip_pieces, data_range, prepare_series, Rect};
+use draw::draw;
+use layout::choose_layout;
 
 /// Renders `chart` as a complete SVG document.
 ///

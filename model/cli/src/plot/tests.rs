@@ -1,5 +1,8 @@
 //! Tests of the whole chart pipeline and of its parts.
 
+use super::layout::{Corner, Layout, LegendPlace};
+use super::text::{fit_text, text_width, LEGEND_SIZE};
+use super::ticks::{decade_label, linear_labels, multiples, nice_step};
 use super::*;
 
 fn frequencies() -> Vec<f64> {

@@ -1,6 +1,10 @@
 //! Ticks: nice linear steps, decade labels of log axes, and how much room labels need.
 
-use super::*;
+use std::ops::Range;
+
+use plotters::coord::ranged1d::{KeyPointHint, NoDefaultFormatting, Ranged, ValueFormatter};
+
+use super::text::{px, text_width, TICK_SIZE};
 
 /// An axis in plot space: its range, labelled (major) ticks and unlabelled (minor) grid lines.
 #[derive(Debug, Clone)]
