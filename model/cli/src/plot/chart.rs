@@ -84,7 +84,7 @@ impl Series {
     }
 }
 
-/// A line chart: what [`render_svg`] draws.
+/// A line chart: what [`render_svg`](super::render_svg) draws.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Chart {
     /// The title above the plot; empty for none.

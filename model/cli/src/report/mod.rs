@@ -2,7 +2,7 @@
 //! the thesis's Figures 3 and 4, time histories, the ONEEQ comparison - and a self-contained
 //! `index.html` (every plot embedded inline, viewable offline) that links them all.
 //!
-//! The numbers come from `thesis::study`; [`sections`] formats them, one function per section
+//! The numbers come from `thesis::study`; `sections` formats them, one function per section
 //! of the page, with the page's HTML text in `templates/` ([`page`]).
 
 mod charts;
