@@ -183,7 +183,7 @@ impl CaseProperties {
     pub fn head_neck4(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck4Parameters {
         let ip = &self.head_helmet.inertia_cg;
         let io = &self.neck_inertia;
-        HeadNeck4Parameters {
+        HeadNeck4Parameters::from(model::models::HeadNeck4Required {
             m_n: self.m_n,
             m_h: self.head_helmet.mass,
             l_n: self.l_n,
@@ -200,18 +200,18 @@ impl CaseProperties {
             beta_phi_n: a.beta_phi_n,
             beta_phi_h: a.beta_phi_h,
             g: a.gravity,
-        }
+        })
     }
 
     /// ThetaH1 parameters (the 1-DOF model of Section III) with spring `beta_theta_h` (N·m/rad).
     pub fn theta_h1(&self, beta_theta_h: f64, a: &Assumptions) -> ThetaH1Parameters {
-        ThetaH1Parameters {
+        ThetaH1Parameters::from(model::models::ThetaH1Required {
             m_h: self.head_helmet.mass,
             len_h: self.len_h,
             i_yy_p: self.head_helmet.inertia_cg[(1, 1)],
             beta_theta_h,
             g: a.gravity,
-        }
+        })
     }
 
     /// The geometric operating point of HeadNeck6, `(theta_N0, phi_N0, psi_N0, theta_H0,
@@ -253,7 +253,7 @@ impl CaseProperties {
     /// `beta_psiH = beta_thetaH`).
     pub fn head_neck6(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck6Parameters {
         let (n, h) = self.body_inertias();
-        HeadNeck6Parameters {
+        HeadNeck6Parameters::from(model::models::HeadNeck6Required {
             m_n: self.m_n,
             m_h: self.head_helmet.mass,
             l_n: self.l_n,
@@ -278,13 +278,13 @@ impl CaseProperties {
             beta_phi_h: a.beta_phi_h,
             beta_psi_h: beta_theta_h,
             g: a.gravity,
-        }
+        })
     }
 
     /// HeadNeck4Exact parameters (HeadNeck6's without the lateral springs).
     pub fn head_neck4_exact(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck4ExactParameters {
         let p = self.head_neck6(beta_theta_h, a);
-        HeadNeck4ExactParameters {
+        HeadNeck4ExactParameters::from(model::models::HeadNeck4ExactRequired {
             m_n: p.m_n,
             m_h: p.m_h,
             l_n: p.l_n,
@@ -307,7 +307,7 @@ impl CaseProperties {
             beta_theta_h: p.beta_theta_h,
             beta_phi_h: p.beta_phi_h,
             g: p.g,
-        }
+        })
     }
 
     /// The geometric operating point `(theta_N0, phi_N0, theta_H0, phi_H0)` of HeadNeck4.
