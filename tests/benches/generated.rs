@@ -1,35 +1,66 @@
-//! Benchmarks of the `lagrangian!` path: expansion time of each model (the whole macro
-//! pipeline, parse -> check -> derive -> emit, run on the model's own source), and the per-call
-//! cost of the generated mass matrix + residual against the hand-written 4-DOF version.
+//! Benchmarks of the `lagrangian!` path, over every model of the catalog
+//! (`model::for_each_model!`): expansion time (the whole macro pipeline, parse -> check ->
+//! derive -> emit, run on the model's own source) and the per-call cost of the generated mass
+//! matrix + residual; and for HeadNeck4 at the thesis's parameters, the generated code against
+//! the hand-written 4-DOF version.
 
-use criterion::{criterion_group, criterion_main, BenchmarkId, Criterion};
-use headneck_tests::{
-    lagrangian_input, CHAINS_SOURCE, HEAD_NECK4_SOURCE, HEAD_NECK6_SOURCE, THETA_H1_SOURCE,
-};
-use model::models::{
-    Chain1, Chain2, Chain3, Chain4, HeadNeck4, HeadNeck4Parameters, HeadNeck4Required,
-};
+use criterion::measurement::WallTime;
+use criterion::{criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion};
+use headneck_tests::lagrangian_input;
+use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, CATALOG};
 use model::{Base, Model, ParameterSet};
 use nalgebra::SVector;
 use std::hint::black_box;
 
 fn expansion(c: &mut Criterion) {
     let mut g = c.benchmark_group("macro_expansion");
-    let cases = [
-        ("HeadNeck4", HEAD_NECK4_SOURCE),
-        ("HeadNeck6", HEAD_NECK6_SOURCE),
-        ("ThetaH1", THETA_H1_SOURCE),
-        ("Chain1", CHAINS_SOURCE),
-        ("Chain2", CHAINS_SOURCE),
-        ("Chain3", CHAINS_SOURCE),
-        ("Chain4", CHAINS_SOURCE),
-    ];
-    for (name, src) in cases {
-        let tokens = lagrangian_input(src, name);
-        g.bench_with_input(BenchmarkId::from_parameter(name), &tokens, |b, t| {
+    for e in CATALOG {
+        let tokens = lagrangian_input(e.source, e.name);
+        g.bench_with_input(BenchmarkId::from_parameter(e.name), &tokens, |b, t| {
             b.iter(|| black_box(derivation::lagrangian::generate(t.clone())))
         });
     }
+    g.finish();
+}
+
+/// `M + residual` of model `M` at a fixed benchmark point: every parameter 0.7 (g = 9.81),
+/// coordinates, rates and accelerations spread over the range, the base accelerating. The
+/// straight-line code costs the same at any finite point, so one point per model suffices.
+fn mass_plus_residual<M, const N: usize, const C: usize, const K: usize>(
+    g: &mut BenchmarkGroup<'_, WallTime>,
+) where
+    M: Model<N, C, K>,
+    M::Parameters: Default,
+{
+    let mut p = M::Parameters::default();
+    for name in <M::Parameters as ParameterSet>::NAMES {
+        p.set(name, if *name == "g" { 9.81 } else { 0.7 })
+            .expect("0.7 satisfies every declared bound");
+    }
+    let q = SVector::<f64, N>::from_fn(|i, _| 0.2 + 0.05 * i as f64);
+    let qd = SVector::<f64, N>::from_fn(|i, _| 0.1 * i as f64 - 0.3);
+    let qdd = SVector::<f64, N>::from_fn(|i, _| 0.5 - 0.1 * i as f64);
+    let mut base = Base::<C>::at_rest();
+    for (i, a) in base.acceleration.iter_mut().enumerate() {
+        *a = 0.5 - 0.3 * i as f64;
+    }
+    g.bench_function(format!("{}/generated", M::NAME), |b| {
+        b.iter(|| {
+            let (p, q, qd, qdd, base) = black_box((&p, &q, &qd, &qdd, &base));
+            let (m, rest) = M::mass_matrix_and_rest(p, q, qd, base);
+            (m, m * qdd + rest)
+        })
+    });
+}
+
+fn catalog_per_call(c: &mut Criterion) {
+    let mut g = c.benchmark_group("catalog_mass_matrix_plus_residual");
+    macro_rules! each {
+        ($($ty:ident = $file:literal),* $(,)?) => {
+            $(mass_plus_residual::<model::models::$ty, _, _, _>(&mut g);)*
+        };
+    }
+    model::for_each_model!(each);
     g.finish();
 }
 
@@ -79,52 +110,14 @@ fn per_call(c: &mut Criterion) {
             )
         })
     });
-    {
-        use model::models::HeadNeck6;
-        let a = thesis::case::Assumptions::default();
-        let props = thesis::case::properties(thesis::data::HelmetCase::Side, &a).unwrap();
-        let p6 = props.head_neck6(13.5, &a);
-        let q6 = SVector::<f64, 6>::from_column_slice(&[0.2, 0.1, -0.05, 0.4, -0.1, 0.1]);
-        let qd6 = SVector::<f64, 6>::from_column_slice(&[0.3, -0.2, 0.1, 0.5, 0.1, -0.2]);
-        let qdd6 = SVector::<f64, 6>::from_column_slice(&[1.0, 0.5, -0.3, -2.0, 0.3, 0.4]);
-        g.bench_function("HeadNeck6/generated", |b| {
-            b.iter(|| {
-                let (p, q, qd, qdd, base) = black_box((&p6, &q6, &qd6, &qdd6, &base));
-                let (m, rest) = HeadNeck6::mass_matrix_and_rest(p, q, qd, base);
-                (m, m * qdd + rest)
-            })
-        });
-    }
     g.bench_function("HeadNeck4/hand_written", |b| {
         b.iter(|| {
             let (p, q, qd, qdd, base) = black_box((&p, &q, &qd, &qdd, &base));
             headneck_tests::hand_written::mass_and_residual(p, q, qd, qdd, base)
         })
     });
-    macro_rules! chain {
-        ($model:ty, $n:literal) => {{
-            let mut p = <$model as Model<{ 2 * $n }, 3, 0>>::Parameters::default();
-            for name in <<$model as Model<{ 2 * $n }, 3, 0>>::Parameters as ParameterSet>::NAMES {
-                p.set(name, if *name == "g" { 9.81 } else { 0.7 }).unwrap();
-            }
-            let q = SVector::<f64, { 2 * $n }>::from_fn(|i, _| 0.2 + 0.05 * i as f64);
-            let qd = SVector::<f64, { 2 * $n }>::from_fn(|i, _| 0.1 * i as f64 - 0.3);
-            let qdd = SVector::<f64, { 2 * $n }>::from_fn(|i, _| 0.5 - 0.1 * i as f64);
-            g.bench_function(concat!("Chain", $n, "/generated"), |b| {
-                b.iter(|| {
-                    let (p, q, qd, qdd, base) = black_box((&p, &q, &qd, &qdd, &base));
-                    let (m, rest) = <$model>::mass_matrix_and_rest(p, q, qd, base);
-                    (m, m * qdd + rest)
-                })
-            });
-        }};
-    }
-    chain!(Chain1, 1);
-    chain!(Chain2, 2);
-    chain!(Chain3, 3);
-    chain!(Chain4, 4);
     g.finish();
 }
 
-criterion_group!(benches, per_call, expansion);
+criterion_group!(benches, per_call, catalog_per_call, expansion);
 criterion_main!(benches);

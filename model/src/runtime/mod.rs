@@ -64,6 +64,14 @@ pub trait Model<const N: usize, const C: usize, const K: usize> {
         qdd: &SVector<f64, N>,
         base: &Base<C>,
     ) -> SVector<f64, N>;
+    /// The mass matrix and the rest of the residual, `r = M q'' + rest`, in one call that
+    /// shares the sines and cosines both need (`accelerations` is built on it).
+    fn mass_matrix_and_rest(
+        p: &Self::Parameters,
+        q: &SVector<f64, N>,
+        qd: &SVector<f64, N>,
+        base: &Base<C>,
+    ) -> (SMatrix<f64, N, N>, SVector<f64, N>);
     /// Accelerations solving `M q'' = -r(q, q', 0, base)` (checked factorization).
     fn accelerations(
         p: &Self::Parameters,

@@ -47,6 +47,9 @@ pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
             fn residual(p: &#pname, q: &#vecn, qd: &#vecn, qdd: &#vecn, base: &#base_t) -> #vecn {
                 Self::residual(p, q, qd, qdd, base)
             }
+            fn mass_matrix_and_rest(p: &#pname, q: &#vecn, qd: &#vecn, base: &#base_t) -> (#matn, #vecn) {
+                Self::mass_matrix_and_rest(p, q, qd, base)
+            }
             fn accelerations(p: &#pname, q: &#vecn, qd: &#vecn, base: &#base_t)
                 -> ::core::result::Result<#vecn, ::model::ModelError> {
                 Self::accelerations(p, q, qd, base)
