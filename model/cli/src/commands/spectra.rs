@@ -3,6 +3,7 @@
 
 use std::path::Path;
 
+use model::analysis::csv::{read_numeric_csv, Columns};
 use model::analysis::spectra::{cross_spectra, WelchOptions};
 
 use crate::args::SpectraArgs;
@@ -52,41 +53,21 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
     ))
 }
 
-/// The three columns of the CSV (time, input, output); comments, blank lines and a header
-/// line are skipped.
+/// The three columns of the CSV (time, input, output), read by the library's one numeric CSV
+/// reader (`model::analysis::csv`: a header line naming the columns, `#` comments and blank
+/// lines skipped, line-numbered errors naming the file).
 fn parse(path: &Path, text: &str) -> Result<Samples, CliError> {
-    let mut s = Samples {
-        time: Vec::new(),
-        input: Vec::new(),
-        output: Vec::new(),
-    };
-    for (i, line) in text.lines().enumerate() {
-        let line = line.trim();
-        if line.is_empty() || line.starts_with('#') {
-            continue;
-        }
-        let cols: Vec<&str> = line.split(',').map(str::trim).collect();
-        let is_header = cols.first().is_some_and(|c| c.parse::<f64>().is_err());
-        if s.time.is_empty() && s.input.is_empty() && is_header {
-            continue;
-        }
-        if cols.len() != 3 {
-            return Err(CliError::msg(format!(
-                "{} line {}: expected 3 columns (time, input, output), found {}",
-                path.display(),
-                i + 1,
-                cols.len()
-            )));
-        }
-        let v: Result<Vec<f64>, _> = cols.iter().map(|c| c.parse::<f64>()).collect();
-        let v = v.map_err(|_| {
-            CliError::msg(format!("{} line {}: not a number", path.display(), i + 1))
-        })?;
-        s.time.push(v[0]);
-        s.input.push(v[1]);
-        s.output.push(v[2]);
-    }
-    Ok(s)
+    let table = read_numeric_csv(text, &Columns::described(&["time", "input", "output"]))
+        .map_err(|e| CliError::from_source(e.in_file(path.display().to_string())))?;
+    let [time, input, output]: [Vec<f64>; 3] = table
+        .columns
+        .try_into()
+        .map_err(|_| CliError::msg("the CSV reader returned other than 3 columns"))?;
+    Ok(Samples {
+        time,
+        input,
+        output,
+    })
 }
 
 /// The record's sample interval, checked: at least two samples, increasing and uniform times.

@@ -295,6 +295,28 @@ mod tests {
         assert_eq!(ModelKind::from_name("2dof"), None);
     }
 
+    /// The study's models are catalog models (`model::models::CATALOG`), whose snapshots,
+    /// operation counts and benchmarks exist, with the same equations.
+    #[test]
+    fn every_study_model_is_in_the_catalog() {
+        struct Entry;
+        impl ModelVisitor for Entry {
+            type Output = (&'static str, &'static str, usize);
+            fn visit<M, const N: usize, const C: usize, const K: usize>(self) -> Self::Output
+            where
+                M: CaseModel<N, C, K>,
+            {
+                (M::NAME, M::EQUATIONS, N)
+            }
+        }
+        for m in ModelKind::ALL {
+            let (name, equations, dof) = m.visit(Entry);
+            let e = model::models::catalog::find(name)
+                .unwrap_or_else(|| panic!("{name} (--model {}) is not in the catalog", m.name()));
+            assert_eq!((e.equations, e.dof), (equations, dof), "{name}");
+        }
+    }
+
     #[test]
     fn every_model_has_a_head_output_per_channel() {
         struct Check;
