@@ -1,0 +1,373 @@
+//! Fitting the thesis's 1-DOF theta_H model to a measured frequency response.
+
+//!
+//! [`fit_theta_h1`] fits the thesis's 1-DOF theta_H model ([`ThetaH1`]) linearized at the
+//! geometric operating point of a helmet case, with viscous modal damping ratio `zeta`:
+//! `H(jw) = -B0 / (K0(beta) - w^2 M0 + j w 2 zeta sqrt(K0 M0))`, estimating `beta`
+//! (N·m/rad) and `zeta`; optionally ([`ThetaH1FitOptions::free_gain`]) also a real factor on
+//! the input coupling `B0`, which a 1-DOF fit of multi-DOF data needs: on the 4-DOF fixture
+//! (HeadNeck4, z excitation) the fixed-coupling fit locks onto the neck mode near 1 Hz,
+//! the free-gain fit above the neck modes finds the 5 Hz head-bobbing mode (see the tests).
+//! The least-squares core is `model::analysis::fit`.
+
+use model::analysis::fit::*;
+use model::models::ThetaH1;
+use model::{Model, ModelError, ParameterSet};
+use nalgebra::SVector;
+
+use crate::case::{Assumptions, CaseProperties};
+
+/// The 1-DOF theta_H model of a helmet case linearized at its geometric operating point
+/// `theta_H0`: `K0(beta) = beta * dk + k_gravity`, and `M0`, `B0` (which do not depend on
+/// `beta`), from [`ThetaH1::linearize`].
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ThetaH1Linear {
+    /// `M0`, kg·m².
+    pub m0: f64,
+    /// `dK0 / dbeta` (1 for the thesis's spring on theta_H).
+    pub dk_dbeta: f64,
+    /// `K0` at `beta = 0`, N·m/rad (the gravitational stiffness, negative: `-m g L cos theta0`).
+    pub k_gravity: f64,
+    /// `B0` of the chosen channel, kg·m.
+    pub b0: f64,
+    /// The operating point `theta_H0`, rad.
+    pub theta_h0: f64,
+    /// The stability threshold `beta_min = -k_gravity / dk_dbeta` (`K0 > 0` above it).
+    pub beta_min: f64,
+}
+
+impl ThetaH1Linear {
+    /// Linearizes the case's 1-DOF model for excitation channel `channel` (index into
+    /// [`ThetaH1::CHANNELS`]: 0 = x, 1 = z).
+    pub fn new(
+        props: &CaseProperties,
+        assumptions: &Assumptions,
+        channel: usize,
+    ) -> Result<Self, FitError> {
+        if channel >= ThetaH1::CHANNELS.len() {
+            return Err(FitError::InvalidInput(format!(
+                "channel {channel} out of range: ThetaH1 has the channels {:?}",
+                ThetaH1::CHANNELS
+            )));
+        }
+        let theta_h0 = props.theta_h0;
+        if !theta_h0.is_finite() {
+            return Err(FitError::InvalidInput(format!("theta_H0 is {theta_h0}")));
+        }
+        let q0 = SVector::<f64, 1>::new(theta_h0);
+        let p0 = props.theta_h1(0.0, assumptions);
+        let p1 = props.theta_h1(1.0, assumptions);
+        p0.validate()?;
+        p1.validate()?;
+        let l0 = ThetaH1::linearize(&p0, &q0);
+        let l1 = ThetaH1::linearize(&p1, &q0);
+        let m0 = l0.m0[(0, 0)];
+        let k_gravity = l0.k0[(0, 0)];
+        let dk_dbeta = l1.k0[(0, 0)] - k_gravity;
+        let b0 = l0.b0[(0, channel)];
+        if ![m0, k_gravity, dk_dbeta, b0].iter().all(|v| v.is_finite()) {
+            return Err(FitError::Model(ModelError::NonFinite(
+                "the 1-DOF linearization",
+            )));
+        }
+        if m0 <= 0.0 {
+            return Err(FitError::Model(ModelError::SingularMassMatrix));
+        }
+        if dk_dbeta <= 0.0 {
+            return Err(FitError::Unidentifiable(
+                "K0 of the 1-DOF model does not grow with beta".into(),
+            ));
+        }
+        if b0 == 0.0 {
+            return Err(FitError::Unidentifiable(format!(
+                "channel `{}` does not excite theta_H at theta_H0 = {theta_h0} rad (B0 = 0)",
+                ThetaH1::CHANNELS[channel]
+            )));
+        }
+        Ok(ThetaH1Linear {
+            m0,
+            dk_dbeta,
+            k_gravity,
+            b0,
+            theta_h0,
+            beta_min: -k_gravity / dk_dbeta,
+        })
+    }
+
+    /// `K0(beta)`, N·m/rad.
+    pub fn k0(&self, beta: f64) -> f64 {
+        self.k_gravity + self.dk_dbeta * beta
+    }
+
+    /// `H(jw) = -B0 / (K0 - w^2 M0 + j w 2 zeta sqrt(|K0| M0))` at `omega` rad/s. Below the
+    /// stability threshold (`K0 < 0`) the damping uses `|K0|`, so the function stays finite
+    /// and smooth while the optimizer passes through the non-physical region.
+    pub fn response(&self, beta: f64, zeta: f64, omega: f64) -> Complex64 {
+        let k = self.k0(beta);
+        let c = 2.0 * zeta * (k.abs() * self.m0).sqrt();
+        Complex64::new(-self.b0, 0.0) / Complex64::new(k - omega * omega * self.m0, omega * c)
+    }
+
+    /// Undamped natural frequency `sqrt(K0 / M0) / 2 pi`, Hz (0 at or below the threshold).
+    pub fn natural_frequency_hz(&self, beta: f64) -> f64 {
+        let k = self.k0(beta);
+        if k > 0.0 {
+            (k / self.m0).sqrt() / (2.0 * std::f64::consts::PI)
+        } else {
+            0.0
+        }
+    }
+}
+
+/// The response of the case's 1-DOF theta_H model at `frequency_hz` (see
+/// [`ThetaH1Linear::response`]), e.g. to simulate measurements.
+pub fn theta_h1_frf(
+    props: &CaseProperties,
+    assumptions: &Assumptions,
+    channel: usize,
+    beta: f64,
+    zeta: f64,
+    frequency_hz: &[f64],
+) -> Result<MeasuredFrf, FitError> {
+    if !(beta.is_finite() && zeta.is_finite()) {
+        return Err(FitError::InvalidInput(format!(
+            "beta = {beta} and zeta = {zeta} must be finite"
+        )));
+    }
+    let lin = ThetaH1Linear::new(props, assumptions, channel)?;
+    let value = frequency_hz
+        .iter()
+        .map(|f| lin.response(beta, zeta, 2.0 * std::f64::consts::PI * f))
+        .collect();
+    MeasuredFrf::new(frequency_hz.to_vec(), value)
+}
+
+/// Settings of a 1-DOF theta_H fit.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct ThetaH1FitOptions {
+    /// Weights and optimizer settings.
+    pub fit: FitOptions,
+    /// Also fit a real factor `gain` on `B0` (the channel's input coupling), i.e.
+    /// `H = gain * (-B0) / (...)`; its initial value is the least-squares gain at the initial
+    /// `(beta, zeta)`. Off by default (`gain = 1`: the input coupling of the 1-DOF model).
+    ///
+    /// Use it when the data come from a system whose input reaches theta_H by another path
+    /// than the 1-DOF model's: in HeadNeck4, base z acceleration drives theta_H mostly through
+    /// the inclined neck (theta_N0 ~ 0.18 rad), while the 1-DOF model's z coupling is
+    /// `m L sin(theta_H0)`, nearly zero for a CG almost above the pivot.
+    pub free_gain: bool,
+}
+
+/// The 1-DOF theta_H fit of a measured response.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitResult {
+    /// Head flexion spring `beta_thetaH`, N·m/rad.
+    pub beta: f64,
+    /// Viscous modal damping ratio.
+    pub zeta: f64,
+    /// Standard error of `beta`, N·m/rad.
+    pub beta_std: f64,
+    /// Standard error of `zeta`.
+    pub zeta_std: f64,
+    /// Correlation of the `beta` and `zeta` estimates.
+    pub correlation: f64,
+    /// The fitted factor on `B0` and its standard error, when [`ThetaH1FitOptions::free_gain`].
+    pub gain: Option<(f64, f64)>,
+    /// The fitted undamped natural frequency `sqrt(K0 / M0) / 2 pi`, Hz.
+    pub natural_frequency_hz: f64,
+    /// Its standard error (first-order propagation of `beta_std`), Hz.
+    pub natural_frequency_std_hz: f64,
+    /// The 1-DOF stability threshold `m g L cos theta0`, N·m/rad.
+    pub beta_min: f64,
+    /// RMS of the unweighted real and imaginary residuals, in the data's units.
+    pub residual_rms: f64,
+    /// `residual_rms` relative to the RMS of the data's real and imaginary parts (about
+    /// `noise / sqrt(...)` for a good fit; near 1 when the model misses the data).
+    pub relative_rms: f64,
+    /// Points used (non-zero weight).
+    pub points: usize,
+    /// Outer Levenberg-Marquardt iterations.
+    pub iterations: usize,
+    /// Residual evaluations.
+    pub evaluations: usize,
+    /// Levenberg-Marquardt's termination reason.
+    pub termination: String,
+}
+
+/// Fits `beta` (N·m/rad) and `zeta` of the case's 1-DOF theta_H model (linearized at
+/// `theta_H0`, see [`ThetaH1Linear`]) to `data`, the response of theta_H (rad) to base
+/// acceleration of channel `channel` (index into [`ThetaH1::CHANNELS`]; 1 = z) in
+/// rad/(m/s²), from the initial guess `initial = (beta, zeta)`, with default options
+/// (uniform weights, fixed input coupling).
+pub fn fit_theta_h1(
+    props: &CaseProperties,
+    assumptions: &Assumptions,
+    data: &MeasuredFrf,
+    channel: usize,
+    initial: (f64, f64),
+) -> Result<FitResult, FitError> {
+    fit_theta_h1_with(
+        props,
+        assumptions,
+        data,
+        channel,
+        initial,
+        &ThetaH1FitOptions::default(),
+    )
+}
+
+/// [`fit_theta_h1`] with options (weights, tolerances, a free input gain).
+///
+/// Errors beyond [`fit_frequency_response`]'s: a channel out of range or one that does not
+/// excite theta_H; [`FitError::NonPhysical`] when the estimate has `beta <= beta_min` (the
+/// operating point would be unstable) or `zeta < 0`; and [`FitError::Unidentifiable`] when a
+/// standard error exceeds its estimate (for beta: exceeds `K0 = beta - beta_min`), i.e. the
+/// optimizer converged to a point the data do not pin down.
+pub fn fit_theta_h1_with(
+    props: &CaseProperties,
+    assumptions: &Assumptions,
+    data: &MeasuredFrf,
+    channel: usize,
+    initial: (f64, f64),
+    options: &ThetaH1FitOptions,
+) -> Result<FitResult, FitError> {
+    let lin = ThetaH1Linear::new(props, assumptions, channel)?;
+    let (beta0, zeta0) = initial;
+    if !(beta0.is_finite() && zeta0.is_finite()) {
+        return Err(FitError::InvalidInput(format!(
+            "the initial guess ({beta0}, {zeta0}) must be finite"
+        )));
+    }
+    data.validate()?;
+    let weights = check_options(&options.fit, data.len())?;
+    let fit = if options.free_gain {
+        let gain0 = initial_gain(&lin, data, &weights, initial);
+        fit_frequency_response(
+            data,
+            |p: &[f64], w: f64| lin.response(p[0], p[1], w) * p[2],
+            &[beta0, zeta0, gain0],
+            &options.fit,
+        )?
+    } else {
+        fit_frequency_response(
+            data,
+            |p: &[f64], w: f64| lin.response(p[0], p[1], w),
+            &[beta0, zeta0],
+            &options.fit,
+        )?
+    };
+    check_physical(&lin, fit.params[0], fit.params[1])?;
+    check_identified(&lin, &fit, options.free_gain)?;
+    Ok(result(&lin, fit, options.free_gain, &weights))
+}
+
+/// The least-squares real gain on `B0` at the initial `(beta, zeta)` (1 when it is undefined),
+/// the starting value of the free gain.
+fn initial_gain(
+    lin: &ThetaH1Linear,
+    data: &MeasuredFrf,
+    weights: &[f64],
+    initial: (f64, f64),
+) -> f64 {
+    let (mut num, mut den) = (0.0, 0.0);
+    for ((f, d), w) in data.frequency_hz.iter().zip(&data.value).zip(weights) {
+        let m = lin.response(initial.0, initial.1, 2.0 * std::f64::consts::PI * f);
+        num += w * w * (m.conj() * d).re;
+        den += w * w * m.norm_sqr();
+    }
+    if den > 0.0 && (num / den).is_finite() && num != 0.0 {
+        num / den
+    } else {
+        1.0
+    }
+}
+
+/// An estimate with `beta <= beta_min` (an unstable operating point) or `zeta < 0` is not
+/// physical.
+fn check_physical(lin: &ThetaH1Linear, beta: f64, zeta: f64) -> Result<(), FitError> {
+    if beta <= lin.beta_min {
+        return Err(FitError::NonPhysical {
+            parameter: "beta",
+            value: beta,
+            bound: lin.beta_min,
+            reason: "below the gravitational stiffness m g L cos(theta_H0), the operating \
+                     point is unstable"
+                .into(),
+        });
+    }
+    if zeta < 0.0 {
+        return Err(FitError::NonPhysical {
+            parameter: "zeta",
+            value: zeta,
+            bound: 0.0,
+            reason: "negative damping adds energy".into(),
+        });
+    }
+    Ok(())
+}
+
+/// A converged but meaningless estimate (e.g. an overdamped resonance far outside the band,
+/// where only ratios of the parameters matter) is not an estimate: every standard error must
+/// be below its estimate (for beta: below `K0 = beta - beta_min`). The standard errors are
+/// finite: `fit_frequency_response` checks.
+fn check_identified(
+    lin: &ThetaH1Linear,
+    fit: &FrequencyFit,
+    free_gain: bool,
+) -> Result<(), FitError> {
+    let (beta, zeta) = (fit.params[0], fit.params[1]);
+    let k0 = lin.k0(beta);
+    let mut undetermined = Vec::new();
+    if fit.std_errors[0] > k0 {
+        undetermined.push(format!(
+            "beta = {beta:.6e} +- {:.3e} (K0 = beta - beta_min = {k0:.3e})",
+            fit.std_errors[0]
+        ));
+    }
+    if fit.std_errors[1] > zeta {
+        undetermined.push(format!("zeta = {zeta:.6e} +- {:.3e}", fit.std_errors[1]));
+    }
+    if free_gain && fit.std_errors[2] > fit.params[2].abs() {
+        undetermined.push(format!(
+            "gain = {:.6e} +- {:.3e}",
+            fit.params[2], fit.std_errors[2]
+        ));
+    }
+    if undetermined.is_empty() {
+        Ok(())
+    } else {
+        Err(FitError::Unidentifiable(format!(
+            "standard error larger than the estimate: {}",
+            undetermined.join(", ")
+        )))
+    }
+}
+
+/// The fit's result in the thesis's terms, with the natural frequency and its standard error
+/// (`f = sqrt(K0 / M0) / 2 pi`, so `df/dbeta = f dk / (2 K0)`).
+fn result(lin: &ThetaH1Linear, fit: FrequencyFit, free_gain: bool, weights: &[f64]) -> FitResult {
+    let beta = fit.params[0];
+    let natural_frequency_hz = lin.natural_frequency_hz(beta);
+    let natural_frequency_std_hz =
+        natural_frequency_hz * lin.dk_dbeta / (2.0 * lin.k0(beta)) * fit.std_errors[0];
+    FitResult {
+        beta,
+        zeta: fit.params[1],
+        beta_std: fit.std_errors[0],
+        zeta_std: fit.std_errors[1],
+        correlation: fit.correlation[(0, 1)],
+        gain: free_gain.then(|| (fit.params[2], fit.std_errors[2])),
+        natural_frequency_hz,
+        natural_frequency_std_hz,
+        beta_min: lin.beta_min,
+        residual_rms: fit.residual_rms,
+        relative_rms: fit.relative_rms,
+        points: weights.iter().filter(|w| **w > 0.0).count(),
+        iterations: fit.iterations,
+        evaluations: fit.evaluations,
+        termination: fit.termination,
+    }
+}
+
+#[cfg(test)]
+mod tests;
