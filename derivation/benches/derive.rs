@@ -17,7 +17,7 @@ fn head_neck4() -> Checked {
 }
 
 fn all_stages(mut c: Checked) -> usize {
-    let d = pipeline::run(&mut c.pool, &c.system, &c.channel_symbols).unwrap();
+    let d = pipeline::run(&mut c.pool, &c.system, &c.declarations.channel_symbols).unwrap();
     d.mass_and_forcing.temporaries.len()
 }
 

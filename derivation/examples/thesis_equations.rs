@@ -18,7 +18,11 @@ fn main() {
     };
     let mut pool = checked.pool;
     let start = std::time::Instant::now();
-    let d = match pipeline::run(&mut pool, &checked.system, &checked.channel_symbols) {
+    let d = match pipeline::run(
+        &mut pool,
+        &checked.system,
+        &checked.declarations.channel_symbols,
+    ) {
         Ok(d) => d,
         Err(e) => {
             eprintln!("derivation failed: {e}");

@@ -28,17 +28,22 @@ fn generated_chains_are_the_chain_models() {
         let model = source::build(CHAINS, &name).unwrap();
         let generated = source::build(&spherical_chain_source(n), &name).unwrap();
         let declared = |b: &Built| -> Vec<Vec<String>> {
-            [&b.coordinates, &b.parameters, &b.excitation]
-                .iter()
-                .map(|d| d.iter().map(|d| d.name.to_string()).collect())
-                .collect()
+            [
+                &b.declarations.coordinates,
+                &b.declarations.parameters,
+                &b.declarations.excitation,
+            ]
+            .iter()
+            .map(|d| d.iter().map(|d| d.name.to_string()).collect())
+            .collect()
         };
         assert_eq!(
             declared(&model),
             declared(&generated),
             "{name}: declarations"
         );
-        let bounds = |b: &Built| -> Vec<_> { b.parameters.iter().map(|d| d.bound).collect() };
+        let bounds =
+            |b: &Built| -> Vec<_> { b.declarations.parameters.iter().map(|d| d.bound).collect() };
         assert_eq!(bounds(&model), bounds(&generated), "{name}: bounds");
         let (model_eq, model_lin) = equations(model);
         let (gen_eq, gen_lin) = equations(generated);

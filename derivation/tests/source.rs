@@ -30,8 +30,8 @@ fn finds_each_invocation_by_name() {
     let spring = source::definition(MODELS, "Spring").unwrap();
     assert_eq!(spring.name, "Spring");
     let pendulum = source::build(MODELS, "Pendulum").unwrap();
-    assert_eq!(pendulum.coordinates.len(), 1);
-    assert_eq!(pendulum.defaults, vec![None, None, Some(9.81)]);
+    assert_eq!(pendulum.declarations.coordinates.len(), 1);
+    assert_eq!(pendulum.declarations.defaults, vec![None, None, Some(9.81)]);
 }
 
 #[test]

@@ -292,7 +292,7 @@ fn one_dof_model_is_the_thesis_theta_h_equation() {
     assert!((lin.b0[(0, 1)] + 6.3 * 0.05 * th0.sin()).abs() < 1e-12);
     assert!((lin.r0[0] - (1.5 * th0 - 6.3 * 9.81 * 0.05 * th0.sin())).abs() < 1e-12);
     let built = build_model(THETA_H1_SOURCE, "ThetaH1");
-    assert_eq!(built.coordinates.len(), 1);
+    assert_eq!(built.declarations.coordinates.len(), 1);
 }
 
 #[test]

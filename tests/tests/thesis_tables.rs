@@ -53,7 +53,7 @@ fn compare_all() -> Comparison {
     let from_t2 = derivation::lagrange::derive(
         pool,
         &derivation::lagrange::MechanicalSystem {
-            coordinates: built.coordinate_symbols.clone(),
+            coordinates: built.declarations.coordinate_symbols.clone(),
             kinetic: printed_energy["kinetic"],
             potential: printed_energy["potential"],
             dissipation: None,

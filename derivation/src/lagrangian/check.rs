@@ -71,11 +71,11 @@ pub struct EnergyTokens {
     pub dissipation: TokenStream,
 }
 
-/// A checked definition: declarations, their symbols, and every expression parsed.
+/// A model's declarations and their symbols: what checking settles once and every later stage
+/// ([`super::derive`], [`super::emit`]) only reads, so [`Checked`] and
+/// [`super::derive::Built`] hold it as one value instead of each repeating its fields.
 #[derive(Debug, Clone)]
-pub struct Checked {
-    /// The pool holding every expression.
-    pub pool: Pool,
+pub struct Declarations {
     /// The parsed definition.
     pub def: LagrangianDef,
     /// Declared coordinates.
@@ -93,6 +93,15 @@ pub struct Checked {
     /// The value of each parameter's default (`None`: the parameter is required), in
     /// declaration order; every value is finite and satisfies the parameter's bound.
     pub defaults: Vec<Option<f64>>,
+}
+
+/// A checked definition: declarations, their symbols, and every expression parsed.
+#[derive(Debug, Clone)]
+pub struct Checked {
+    /// The pool holding every expression.
+    pub pool: Pool,
+    /// The declarations and their symbols.
+    pub declarations: Declarations,
     /// The energies and generalized forces.
     pub system: MechanicalSystem,
     /// Named outputs, in declaration order.
@@ -529,13 +538,13 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
         dissipation,
         forces,
     };
+    // Copied out before `def` moves: the sections borrow from it.
     let (coordinates, parameters, excitation) = (
         coordinates.to_vec(),
         parameters.to_vec(),
         excitation.to_vec(),
     );
-    Ok(Checked {
-        pool,
+    let declarations = Declarations {
         def,
         coordinates,
         parameters,
@@ -544,6 +553,10 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
         parameter_symbols,
         channel_symbols,
         defaults,
+    };
+    Ok(Checked {
+        pool,
+        declarations,
         system,
         outputs,
         energy_tokens,

@@ -7,8 +7,7 @@ use std::collections::HashMap;
 
 use proc_macro2::Span;
 
-use super::ast::{Decl, LagrangianDef};
-use super::check::{self, Checked};
+use super::check::{self, Checked, Declarations};
 use crate::codegen::{self, CompileOptions, Program};
 use crate::expr::{Id, Pool, SymbolId};
 use crate::lagrange::{self, MechanicalSystem};
@@ -74,22 +73,8 @@ pub struct Programs {
 pub struct Built {
     /// The pool holding every expression.
     pub pool: Pool,
-    /// The parsed definition.
-    pub def: LagrangianDef,
-    /// Declared coordinates.
-    pub coordinates: Vec<Decl>,
-    /// Declared parameters.
-    pub parameters: Vec<Decl>,
-    /// Declared excitation channels.
-    pub excitation: Vec<Decl>,
-    /// Coordinate symbols, in declaration order.
-    pub coordinate_symbols: Vec<SymbolId>,
-    /// Parameter symbols, in declaration order.
-    pub parameter_symbols: Vec<SymbolId>,
-    /// Channel symbols, in declaration order.
-    pub channel_symbols: Vec<SymbolId>,
-    /// Each parameter's default value, if it has one (see [`Checked::defaults`]).
-    pub defaults: Vec<Option<f64>>,
+    /// The declarations and their symbols, as checked.
+    pub declarations: Declarations,
     /// The energies.
     pub system: MechanicalSystem,
     /// Equations, linearization and the mass/forcing program.
@@ -108,46 +93,33 @@ pub struct Built {
 pub fn derive(checked: Checked) -> Result<Built, syn::Error> {
     let Checked {
         mut pool,
-        def,
-        coordinates,
-        parameters,
-        excitation,
-        coordinate_symbols,
-        parameter_symbols,
-        channel_symbols,
-        defaults,
+        declarations,
         system,
         outputs,
         energy_tokens,
         kinetic_span,
     } = checked;
+    let d = &declarations;
     let outputs = output_channels(&mut pool, &outputs);
-    let derived = pipeline::run(&mut pool, &system, &channel_symbols)
+    let derived = pipeline::run(&mut pool, &system, &d.channel_symbols)
         .map_err(|e| check::derivation_error(&energy_tokens, &e))?;
     check::derived_equations(&pool, &energy_tokens, &derived)?;
     let inputs = inputs(
         &mut pool,
-        &parameter_symbols,
-        &coordinate_symbols,
-        &channel_symbols,
+        &d.parameter_symbols,
+        &d.coordinate_symbols,
+        &d.channel_symbols,
     );
     let programs = programs(
         &mut pool,
         &derived,
         &outputs,
-        &coordinate_symbols,
-        &channel_symbols,
+        &d.coordinate_symbols,
+        &d.channel_symbols,
     );
     Ok(Built {
         pool,
-        def,
-        coordinates,
-        parameters,
-        excitation,
-        coordinate_symbols,
-        parameter_symbols,
-        channel_symbols,
-        defaults,
+        declarations,
         system,
         derived,
         outputs,

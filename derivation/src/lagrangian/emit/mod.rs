@@ -62,12 +62,13 @@ pub struct Context {
 
 impl Context {
     fn new(b: &Built) -> Context {
-        let (n, c) = (b.coordinates.len(), b.excitation.len());
+        let decl = &b.declarations;
+        let (n, c) = (decl.coordinates.len(), decl.excitation.len());
         let nalgebra = quote!(::model::__private::nalgebra);
         Context {
-            vis: b.def.vis.clone(),
-            name: b.def.name.clone(),
-            parameters: format_ident!("{}Parameters", b.def.name),
+            vis: decl.def.vis.clone(),
+            name: decl.def.name.clone(),
+            parameters: format_ident!("{}Parameters", decl.def.name),
             n,
             c,
             k: b.outputs.len(),
@@ -94,7 +95,7 @@ impl Inputs {
             .map(|&(s, input)| {
                 let tokens = match input {
                     Input::Parameter(i) => {
-                        let f = &b.parameters[i].name;
+                        let f = &b.declarations.parameters[i].name;
                         quote!(p.#f)
                     }
                     Input::Coordinate(i, 0) => quote!(q[#i]),
@@ -191,7 +192,7 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let cx = Context::new(b);
     let codes = Codes::new(b);
     let text = text::equations(b);
-    let parameters = parameters::items(&cx, b);
+    let parameters = parameters::items(&cx, &b.declarations);
     let model_type = model_type::item(&cx, b);
     let functions = functions::items(&cx, &codes);
     let linearization = linearization::items(&cx, &codes);

@@ -22,8 +22,13 @@ pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
         ..
     } = cx;
     let name_str = name.to_string();
-    let coord_names: Vec<String> = b.coordinates.iter().map(|d| d.name.to_string()).collect();
-    let chan_names: Vec<String> = b.excitation.iter().map(|d| d.name.to_string()).collect();
+    let decl = &b.declarations;
+    let coord_names: Vec<String> = decl
+        .coordinates
+        .iter()
+        .map(|d| d.name.to_string())
+        .collect();
+    let chan_names: Vec<String> = decl.excitation.iter().map(|d| d.name.to_string()).collect();
     let out_names: Vec<&str> = b.outputs.iter().map(|o| o.name.as_str()).collect();
     let EquationText {
         plain,

@@ -7,8 +7,7 @@ use proc_macro2::{Ident, Literal, TokenStream};
 use quote::{format_ident, quote};
 
 use super::super::ast::{Bound, Decl};
-use super::super::check::doc_lines;
-use super::super::derive::Built;
+use super::super::check::{doc_lines, Declarations};
 use super::{docs, Context};
 
 /// A field's docs: the declaration's doc comment (or a placeholder) and its unit.
@@ -56,18 +55,18 @@ fn check(d: &Decl) -> TokenStream {
 }
 
 /// `<Name>Parameters` and its `ParameterSet` implementation.
-pub fn items(cx: &Context, b: &Built) -> TokenStream {
+pub fn items(cx: &Context, decl: &Declarations) -> TokenStream {
     let (vis, name, pname) = (&cx.vis, &cx.name, &cx.parameters);
-    let fields: Vec<&Ident> = b.parameters.iter().map(|d| &d.name).collect();
+    let fields: Vec<&Ident> = decl.parameters.iter().map(|d| &d.name).collect();
     let pnames: Vec<String> = fields.iter().map(|f| f.to_string()).collect();
-    let units: Vec<String> = b
+    let units: Vec<String> = decl
         .parameters
         .iter()
         .map(|d| d.unit.clone().unwrap_or_default())
         .collect();
-    let field_docs: Vec<TokenStream> = b.parameters.iter().map(field_docs).collect();
+    let field_docs: Vec<TokenStream> = decl.parameters.iter().map(field_docs).collect();
     let indices: Vec<usize> = (0..fields.len()).collect();
-    let checks: Vec<TokenStream> = b.parameters.iter().map(check).collect();
+    let checks: Vec<TokenStream> = decl.parameters.iter().map(check).collect();
     let pdoc = format!(" Parameters of [`{name}`], one `f64` per declared parameter (SI units unless the declaration says otherwise).");
     let rname = format_ident!("{}Required", name);
     let pdoc_construct = format!(
@@ -75,7 +74,7 @@ pub fn items(cx: &Context, b: &Built) -> TokenStream {
          [`{pname}::from_required`]), which fills in the declared defaults: adding a parameter \
          with a default then breaks no code."
     );
-    let required = required(cx, b, &rname);
+    let required = required(cx, decl, &rname);
     quote! {
         #[doc = #pdoc]
         #[doc = ""]
@@ -124,12 +123,12 @@ fn float(v: f64) -> TokenStream {
 
 /// `<Name>Required`, `From<<Name>Required> for <Name>Parameters`, `from_required` and the
 /// list of defaults.
-fn required(cx: &Context, b: &Built, rname: &Ident) -> TokenStream {
+fn required(cx: &Context, decl: &Declarations, rname: &Ident) -> TokenStream {
     let (vis, name, pname) = (&cx.vis, &cx.name, &cx.parameters);
     let with_default = |want: bool| {
-        b.parameters
+        decl.parameters
             .iter()
-            .zip(&b.defaults)
+            .zip(&decl.defaults)
             .filter(move |(_, d)| d.is_some() == want)
     };
     let fields: Vec<&Ident> = with_default(false).map(|(d, _)| &d.name).collect();
