@@ -46,10 +46,46 @@ pub struct Equation {
     pub groups: Vec<Group>,
 }
 
+impl Term {
+    /// `coefficient * variable`.
+    fn times(coefficient: Id, variable: Id) -> Term {
+        Term {
+            coefficient,
+            variable: Some(variable),
+        }
+    }
+
+    /// A term standing alone.
+    fn alone(coefficient: Id) -> Term {
+        Term {
+            coefficient,
+            variable: None,
+        }
+    }
+}
+
 fn push(groups: &mut Vec<Group>, name: &'static str, terms: Vec<Term>) {
     if !terms.is_empty() {
         groups.push(Group { name, terms });
     }
+}
+
+/// A group of the single term `value` standing alone, unless `value` is zero: like every
+/// other group, an empty one is not listed.
+fn push_alone(pool: &Pool, groups: &mut Vec<Group>, name: &'static str, value: Id) {
+    if value != pool.zero() {
+        push(groups, name, vec![Term::alone(value)]);
+    }
+}
+
+/// One equation per coordinate, in order, with the groups `groups(i)` gives equation `i`.
+fn per_coordinate(eq: &Equations, mut groups: impl FnMut(usize) -> Vec<Group>) -> Vec<Equation> {
+    (0..eq.coordinates.len())
+        .map(|i| Equation {
+            groups: groups(i),
+            coordinate: eq.coordinates[i],
+        })
+        .collect()
 }
 
 /// Splits `statics` into springs (terms linear in one coordinate with a coordinate-free
@@ -86,20 +122,13 @@ fn statics_terms(pool: &mut Pool, statics: Id, coords: &[SymbolId]) -> (Vec<Term
         if !cs.is_empty() {
             let c = pool.sum(cs);
             let q = pool.sym(coords[j]);
-            springs.push(Term {
-                coefficient: c,
-                variable: Some(q),
-            });
+            springs.push(Term::times(c, q));
         }
     }
     let rest = if rest.is_empty() {
         Vec::new()
     } else {
-        let r = pool.sum(rest);
-        vec![Term {
-            coefficient: r,
-            variable: None,
-        }]
+        vec![Term::alone(pool.sum(rest))]
     };
     (springs, rest)
 }
@@ -107,16 +136,12 @@ fn statics_terms(pool: &mut Pool, statics: Id, coords: &[SymbolId]) -> (Vec<Term
 /// Table 3's layout of derived nonlinear equations.
 pub fn nonlinear_table(pool: &mut Pool, eq: &Equations) -> Vec<Equation> {
     let n = eq.coordinates.len();
-    let mut out = Vec::with_capacity(n);
-    for i in 0..n {
+    per_coordinate(eq, |i| {
         let mut groups = Vec::new();
         let zero = pool.zero();
         let acc: Vec<Term> = (0..n)
             .filter(|&j| eq.mass[i][j] != zero)
-            .map(|j| Term {
-                coefficient: eq.mass[i][j],
-                variable: Some(pool.sym(eq.accelerations[j])),
-            })
+            .map(|j| Term::times(eq.mass[i][j], pool.sym(eq.accelerations[j])))
             .collect();
         push(&mut groups, "acceleration", acc);
         let vp: Vec<Term> = eq.velocity_products[i]
@@ -124,19 +149,13 @@ pub fn nonlinear_table(pool: &mut Pool, eq: &Equations) -> Vec<Equation> {
             .map(|(&(j, k), &c)| {
                 let a = pool.sym(eq.velocities[j]);
                 let b = pool.sym(eq.velocities[k]);
-                Term {
-                    coefficient: c,
-                    variable: Some(pool.mul(a, b)),
-                }
+                Term::times(c, pool.mul(a, b))
             })
             .collect();
         push(&mut groups, "velocity products", vp);
         let gy: Vec<Term> = eq.gyroscopic[i]
             .iter()
-            .map(|(&j, &c)| Term {
-                coefficient: c,
-                variable: Some(pool.sym(eq.velocities[j])),
-            })
+            .map(|(&j, &c)| Term::times(c, pool.sym(eq.velocities[j])))
             .collect();
         push(&mut groups, "gyroscopic", gy);
         let diss = linear_terms(pool, eq.dissipative[i], &eq.velocities);
@@ -146,28 +165,12 @@ pub fn nonlinear_table(pool: &mut Pool, eq: &Equations) -> Vec<Equation> {
         push(&mut groups, "gravity and other static terms", gravity);
         let ex: Vec<Term> = eq.excitation[i]
             .iter()
-            .map(|(&s, &c)| Term {
-                coefficient: c,
-                variable: Some(pool.sym(s)),
-            })
+            .map(|(&s, &c)| Term::times(c, pool.sym(s)))
             .collect();
         push(&mut groups, "excitation", ex);
-        if eq.other[i] != pool.zero() {
-            push(
-                &mut groups,
-                "other",
-                vec![Term {
-                    coefficient: eq.other[i],
-                    variable: None,
-                }],
-            );
-        }
-        out.push(Equation {
-            coordinate: eq.coordinates[i],
-            groups,
-        });
-    }
-    out
+        push_alone(pool, &mut groups, "other", eq.other[i]);
+        groups
+    })
 }
 
 /// Terms of `e` linear in the given variables (coefficients free of them), the rest alone.
@@ -188,16 +191,10 @@ fn linear_terms(pool: &mut Pool, e: Id, vars: &[SymbolId]) -> Vec<Term> {
         let ncx = pool.neg(cx);
         remainder = pool.add(remainder, ncx);
         remainder = pool.simplify(remainder);
-        out.push(Term {
-            coefficient: c,
-            variable: Some(x),
-        });
+        out.push(Term::times(c, x));
     }
     if remainder != pool.zero() {
-        out.push(Term {
-            coefficient: remainder,
-            variable: None,
-        });
+        out.push(Term::alone(remainder));
     }
     out
 }
@@ -205,20 +202,15 @@ fn linear_terms(pool: &mut Pool, e: Id, vars: &[SymbolId]) -> Vec<Term> {
 /// Table 4's layout of the linearized equations
 /// `M0 dq'' + C0 dq' + K0 dq + B0 a + r0 = 0` (`dq` written as the coordinate itself).
 pub fn linear_table(pool: &mut Pool, eq: &Equations, lin: &Linearization) -> Vec<Equation> {
-    let n = eq.coordinates.len();
-    let mut out = Vec::with_capacity(n);
     let zero = pool.zero();
     let matrix_terms = |pool: &mut Pool, row: &[Id], vars: &[SymbolId]| -> Vec<Term> {
         row.iter()
             .zip(vars)
             .filter(|(&c, _)| c != zero)
-            .map(|(&c, &v)| Term {
-                coefficient: c,
-                variable: Some(pool.sym(v)),
-            })
+            .map(|(&c, &v)| Term::times(c, pool.sym(v)))
             .collect()
     };
-    for i in 0..n {
+    per_coordinate(eq, |i| {
         let mut groups = Vec::new();
         let g = matrix_terms(pool, &lin.m0[i], &eq.accelerations);
         push(&mut groups, "acceleration (M0)", g);
@@ -228,22 +220,9 @@ pub fn linear_table(pool: &mut Pool, eq: &Equations, lin: &Linearization) -> Vec
         push(&mut groups, "stiffness (K0)", g);
         let g = matrix_terms(pool, &lin.b0[i], &lin.channel_accelerations);
         push(&mut groups, "excitation (B0)", g);
-        if lin.r0[i] != pool.zero() {
-            push(
-                &mut groups,
-                "static residual (r0)",
-                vec![Term {
-                    coefficient: lin.r0[i],
-                    variable: None,
-                }],
-            );
-        }
-        out.push(Equation {
-            coordinate: eq.coordinates[i],
-            groups,
-        });
-    }
-    out
+        push_alone(pool, &mut groups, "static residual (r0)", lin.r0[i]);
+        groups
+    })
 }
 
 fn coefficient_text(pool: &mut Pool, c: Id, fmt: Format) -> (String, bool) {

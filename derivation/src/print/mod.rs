@@ -29,6 +29,44 @@ pub(crate) struct Fraction {
     pub den: Vec<Id>,
 }
 
+impl Fraction {
+    /// Whether the coefficient is negative, and its magnitude: both printers write a negative
+    /// product as `-` before the product of the magnitude.
+    pub fn sign_and_magnitude(&self) -> (bool, Number) {
+        let negative = self.coeff.is_negative();
+        let magnitude = if negative {
+            self.coeff.neg().unwrap_or(self.coeff)
+        } else {
+            self.coeff
+        };
+        (negative, magnitude)
+    }
+}
+
+/// The terms of a sum joined by ` + ` and ` - `, the way both printers write them; `term`
+/// prints a term (its sign removed) in the printer's own syntax. Positive terms come first:
+/// `b - a` rather than `-a + b`, so a listing's operations as written equal those of its
+/// evaluation shape (see `codegen::shape`). A negative first term gets a bare `-`.
+pub(crate) fn sum(p: &mut Pool, terms: &[Id], term: fn(&mut Pool, Id) -> String) -> String {
+    let mut c = terms.to_vec();
+    c.sort_by_key(|&t| p.is_negative_form(t));
+    let mut s = String::new();
+    for (i, &t) in c.iter().enumerate() {
+        let neg = p.is_negative_form(t);
+        let shown = if neg { p.neg(t) } else { t };
+        let body = term(p, shown);
+        if i == 0 {
+            if neg {
+                s.push('-');
+            }
+        } else {
+            s.push_str(if neg { " - " } else { " + " });
+        }
+        s.push_str(&body);
+    }
+    s
+}
+
 impl Pool {
     pub(crate) fn fraction(&mut self, id: Id) -> Fraction {
         let (coeff, mono) = self.split_coeff(id);

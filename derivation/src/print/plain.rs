@@ -63,42 +63,14 @@ fn expr_prec(p: &mut Pool, id: Id) -> (String, u8) {
             (format!("{base}^{ex}"), POWER)
         }
         Node::Mul(_) => product(p, id),
-        Node::Add(c) => {
-            // Positive terms first: `b - a` rather than `-a + b`, so a listing's operations
-            // as written equal those of its evaluation shape (see `codegen::shape`).
-            let mut c = c.to_vec();
-            c.sort_by_key(|&t| p.is_negative_form(t));
-            let mut s = String::new();
-            for (i, &t) in c.iter().enumerate() {
-                let neg = p.is_negative_form(t);
-                let shown = if neg { p.neg(t) } else { t };
-                let body = expr(p, shown, PRODUCT);
-                if i == 0 {
-                    if neg {
-                        // `-a * b` parses as `(-a) * b`, the same value as `-(a * b)`.
-                        s.push('-');
-                        s.push_str(&body);
-                    } else {
-                        s.push_str(&body);
-                    }
-                } else {
-                    s.push_str(if neg { " - " } else { " + " });
-                    s.push_str(&body);
-                }
-            }
-            (s, SUM)
-        }
+        // A leading `-a * b` parses as `(-a) * b`, the same value as `-(a * b)`.
+        Node::Add(c) => (super::sum(p, &c, |p, t| expr(p, t, PRODUCT)), SUM),
     }
 }
 
 fn product(p: &mut Pool, id: Id) -> (String, u8) {
     let fr = p.fraction(id);
-    let negative = fr.coeff.is_negative();
-    let mag = if negative {
-        fr.coeff.neg().unwrap_or(fr.coeff)
-    } else {
-        fr.coeff
-    };
+    let (negative, mag) = fr.sign_and_magnitude();
     let mut parts: Vec<String> = Vec::new();
     let (num_coeff, den_coeff) = match mag {
         Number::Rational(r) if !r.is_integer() && !fr.den.is_empty() => {
