@@ -1,5 +1,6 @@
 //! LaTeX printer: Greek letters, subscripts, dots for time derivatives, `\frac`.
 
+use super::{Syntax, PRODUCT, SUM};
 use crate::expr::{Func, Id, Node, Pool};
 use crate::number::{Number, Rational};
 use crate::symbol::{Symbol, SymbolKind};
@@ -66,26 +67,7 @@ pub fn latex_symbol(s: &Symbol) -> String {
     }
 }
 
-const SUM: u8 = 1;
-const PRODUCT: u8 = 2;
 const ATOM: u8 = 5;
-
-pub(crate) fn print(p: &mut Pool, id: Id) -> String {
-    expr(p, id, 0)
-}
-
-fn wrap(s: String, prec: u8, outer: u8) -> String {
-    if prec < outer {
-        format!("\\left({s}\\right)")
-    } else {
-        s
-    }
-}
-
-fn expr(p: &mut Pool, id: Id, outer: u8) -> String {
-    let (s, prec) = expr_prec(p, id);
-    wrap(s, prec, outer)
-}
 
 fn number(n: Number) -> (String, u8) {
     match n {
@@ -110,48 +92,55 @@ fn func(p: &mut Pool, f: Func, a: Id, power: Option<String>) -> String {
     };
     let pw = power.map(|e| format!("^{{{e}}}")).unwrap_or_default();
     let simple = matches!(p.node(a), Node::Symbol(_));
-    let arg = expr(p, a, ATOM);
+    let arg = Latex::expr(p, a, ATOM);
     if simple {
         format!("{name}{pw} {arg}")
     } else {
-        format!("{name}{pw}\\left({}\\right)", expr(p, a, 0))
+        format!("{name}{pw}\\left({}\\right)", Latex::expr(p, a, 0))
     }
 }
 
-fn expr_prec(p: &mut Pool, id: Id) -> (String, u8) {
-    match p.node(id).clone() {
-        Node::Rational(r) => number(Number::Rational(r)),
-        Node::Float(b) => number(Number::Float(f64::from_bits(b))),
-        Node::Symbol(s) => (latex_symbol(p.symbol(s)), ATOM),
-        Node::Func(f, a) => (func(p, f, a, None), PRODUCT + 1),
-        Node::Pow(b, e) => {
-            if e == Rational::HALF {
-                return (format!("\\sqrt{{{}}}", expr(p, b, 0)), ATOM);
-            }
-            if e.is_negative() {
-                return product(p, id);
-            }
-            let ex = if e.is_integer() {
-                e.numer().to_string()
-            } else {
-                format!("{}/{}", e.numer(), e.denom())
-            };
-            if let Node::Func(f, a) = p.node(b).clone() {
-                if matches!(f, Func::Sin | Func::Cos) {
-                    return (func(p, f, a, Some(ex)), PRODUCT + 1);
+/// The LaTeX format.
+pub(crate) struct Latex;
+
+impl Syntax for Latex {
+    const BRACKETS: (&'static str, &'static str) = ("\\left(", "\\right)");
+
+    fn expr_prec(p: &mut Pool, id: Id) -> (String, u8) {
+        match p.node(id).clone() {
+            Node::Rational(r) => number(Number::Rational(r)),
+            Node::Float(b) => number(Number::Float(f64::from_bits(b))),
+            Node::Symbol(s) => (latex_symbol(p.symbol(s)), ATOM),
+            Node::Func(f, a) => (func(p, f, a, None), PRODUCT + 1),
+            Node::Pow(b, e) => {
+                if e == Rational::HALF {
+                    return (format!("\\sqrt{{{}}}", Latex::expr(p, b, 0)), ATOM);
                 }
+                if e.is_negative() {
+                    return product(p, id);
+                }
+                let ex = if e.is_integer() {
+                    e.numer().to_string()
+                } else {
+                    format!("{}/{}", e.numer(), e.denom())
+                };
+                if let Node::Func(f, a) = p.node(b).clone() {
+                    if matches!(f, Func::Sin | Func::Cos) {
+                        return (func(p, f, a, Some(ex)), PRODUCT + 1);
+                    }
+                }
+                // `{L_N}^{2}`: a base with scripts is braced so the power applies to all of it.
+                let base = Latex::expr(p, b, ATOM);
+                let base = if base.contains(['_', '^']) {
+                    format!("{{{base}}}")
+                } else {
+                    base
+                };
+                (format!("{base}^{{{ex}}}"), ATOM)
             }
-            // `{L_N}^{2}`: a base with scripts is braced so the power applies to all of it.
-            let base = expr(p, b, ATOM);
-            let base = if base.contains(['_', '^']) {
-                format!("{{{base}}}")
-            } else {
-                base
-            };
-            (format!("{base}^{{{ex}}}"), ATOM)
+            Node::Mul(_) => product(p, id),
+            Node::Add(c) => Self::sum(p, &c),
         }
-        Node::Mul(_) => product(p, id),
-        Node::Add(c) => (super::sum(p, &c, |p, t| expr(p, t, PRODUCT)), SUM),
     }
 }
 
@@ -169,14 +158,14 @@ fn product(p: &mut Pool, id: Id) -> (String, u8) {
         _ => {}
     }
     for &f in &fr.num {
-        num.push(expr(p, f, PRODUCT + 1));
+        num.push(Latex::expr(p, f, PRODUCT + 1));
     }
     let mut den: Vec<String> = Vec::new();
     if cd != 1 {
         den.push(cd.to_string());
     }
     for &f in &fr.den {
-        den.push(expr(p, f, PRODUCT + 1));
+        den.push(Latex::expr(p, f, PRODUCT + 1));
     }
     let numer = if num.is_empty() {
         "1".to_string()

@@ -43,28 +43,55 @@ impl Fraction {
     }
 }
 
-/// The terms of a sum joined by ` + ` and ` - `, the way both printers write them; `term`
-/// prints a term (its sign removed) in the printer's own syntax. Positive terms come first:
-/// `b - a` rather than `-a + b`, so a listing's operations as written equal those of its
-/// evaluation shape (see `codegen::shape`). A negative first term gets a bare `-`.
-pub(crate) fn sum(p: &mut Pool, terms: &[Id], term: fn(&mut Pool, Id) -> String) -> String {
-    let mut c = terms.to_vec();
-    c.sort_by_key(|&t| p.is_negative_form(t));
-    let mut s = String::new();
-    for (i, &t) in c.iter().enumerate() {
-        let neg = p.is_negative_form(t);
-        let shown = if neg { p.neg(t) } else { t };
-        let body = term(p, shown);
-        if i == 0 {
-            if neg {
-                s.push('-');
-            }
+/// Precedence of a sum, the loosest operator either printer writes.
+const SUM: u8 = 1;
+/// Precedence of a product; a sum's terms stand at this level.
+const PRODUCT: u8 = 2;
+
+/// What is particular to a printer's format: how each node is written and which brackets group
+/// an operand. The walk both formats share (bracketing by precedence, the order and signs of a
+/// sum's terms) is written once, here, on top of them.
+pub(crate) trait Syntax {
+    /// The brackets around an operand that binds more loosely than its place requires.
+    const BRACKETS: (&'static str, &'static str);
+
+    /// `id` in this format, with the precedence of its top operator.
+    fn expr_prec(p: &mut Pool, id: Id) -> (String, u8);
+
+    /// `id` in a place that requires precedence `outer`, bracketed if it binds more loosely.
+    fn expr(p: &mut Pool, id: Id, outer: u8) -> String {
+        let (s, prec) = Self::expr_prec(p, id);
+        if prec < outer {
+            let (open, close) = Self::BRACKETS;
+            format!("{open}{s}{close}")
         } else {
-            s.push_str(if neg { " - " } else { " + " });
+            s
         }
-        s.push_str(&body);
     }
-    s
+
+    /// A sum's terms joined by ` + ` and ` - `, with the precedence of a sum. Positive terms
+    /// come first: `b - a` rather than `-a + b`, so a listing's operations as written equal
+    /// those of its evaluation shape (see `codegen::shape`). A negative first term gets a bare
+    /// `-` (in the plain language `-a * b` parses as `(-a) * b`, the same value as `-(a * b)`).
+    fn sum(p: &mut Pool, terms: &[Id]) -> (String, u8) {
+        let mut c = terms.to_vec();
+        c.sort_by_key(|&t| p.is_negative_form(t));
+        let mut s = String::new();
+        for (i, &t) in c.iter().enumerate() {
+            let neg = p.is_negative_form(t);
+            let shown = if neg { p.neg(t) } else { t };
+            let body = Self::expr(p, shown, PRODUCT);
+            if i == 0 {
+                if neg {
+                    s.push('-');
+                }
+            } else {
+                s.push_str(if neg { " - " } else { " + " });
+            }
+            s.push_str(&body);
+        }
+        (s, SUM)
+    }
 }
 
 impl Pool {
@@ -86,11 +113,11 @@ impl Pool {
 
     /// The expression in the plain expression language (parseable by [`crate::parse`]).
     pub fn to_plain(&mut self, id: Id) -> String {
-        plain::print(self, id)
+        plain::Plain::expr(self, id, 0)
     }
 
     /// The expression as LaTeX math.
     pub fn to_latex(&mut self, id: Id) -> String {
-        latex::print(self, id)
+        latex::Latex::expr(self, id, 0)
     }
 }

@@ -1,24 +1,11 @@
 //! Plain-text printer: the expression language itself, so the output parses back.
 
+use super::{Syntax, PRODUCT};
 use crate::expr::{Id, Node, Pool};
 use crate::number::{Number, Rational};
 
-const SUM: u8 = 1;
-const PRODUCT: u8 = 2;
 const UNARY: u8 = 3;
 const POWER: u8 = 4;
-
-pub(crate) fn print(p: &mut Pool, id: Id) -> String {
-    expr(p, id, 0)
-}
-
-fn paren(s: String, inner: u8, outer: u8) -> String {
-    if inner < outer {
-        format!("({s})")
-    } else {
-        s
-    }
-}
 
 fn number(n: Number) -> (String, u8) {
     match n {
@@ -40,31 +27,36 @@ fn number(n: Number) -> (String, u8) {
     }
 }
 
-/// Prints `id` and returns the text with the precedence of its top operator.
-fn expr_prec(p: &mut Pool, id: Id) -> (String, u8) {
-    match p.node(id).clone() {
-        Node::Rational(r) => number(Number::Rational(r)),
-        Node::Float(b) => number(Number::Float(f64::from_bits(b))),
-        Node::Symbol(s) => (p.symbol(s).source(), POWER + 1),
-        Node::Func(f, a) => (format!("{}({})", f.name(), expr(p, a, 0)), POWER + 1),
-        Node::Pow(b, e) => {
-            if e == Rational::HALF {
-                return (format!("sqrt({})", expr(p, b, 0)), POWER + 1);
+/// The plain-text format.
+pub(crate) struct Plain;
+
+impl Syntax for Plain {
+    const BRACKETS: (&'static str, &'static str) = ("(", ")");
+
+    fn expr_prec(p: &mut Pool, id: Id) -> (String, u8) {
+        match p.node(id).clone() {
+            Node::Rational(r) => number(Number::Rational(r)),
+            Node::Float(b) => number(Number::Float(f64::from_bits(b))),
+            Node::Symbol(s) => (p.symbol(s).source(), POWER + 1),
+            Node::Func(f, a) => (format!("{}({})", f.name(), Plain::expr(p, a, 0)), POWER + 1),
+            Node::Pow(b, e) => {
+                if e == Rational::HALF {
+                    return (format!("sqrt({})", Plain::expr(p, b, 0)), POWER + 1);
+                }
+                if e.is_negative() {
+                    return product(p, id);
+                }
+                let base = Plain::expr(p, b, POWER + 1);
+                let ex = if e.is_integer() {
+                    e.numer().to_string()
+                } else {
+                    format!("({}/{})", e.numer(), e.denom())
+                };
+                (format!("{base}^{ex}"), POWER)
             }
-            if e.is_negative() {
-                return product(p, id);
-            }
-            let base = expr(p, b, POWER + 1);
-            let ex = if e.is_integer() {
-                e.numer().to_string()
-            } else {
-                format!("({}/{})", e.numer(), e.denom())
-            };
-            (format!("{base}^{ex}"), POWER)
+            Node::Mul(_) => product(p, id),
+            Node::Add(c) => Self::sum(p, &c),
         }
-        Node::Mul(_) => product(p, id),
-        // A leading `-a * b` parses as `(-a) * b`, the same value as `-(a * b)`.
-        Node::Add(c) => (super::sum(p, &c, |p, t| expr(p, t, PRODUCT)), SUM),
     }
 }
 
@@ -90,7 +82,7 @@ fn product(p: &mut Pool, id: Id) -> (String, u8) {
         _ => {}
     }
     for &f in &fr.num {
-        parts.push(expr(p, f, PRODUCT + 1));
+        parts.push(Plain::expr(p, f, PRODUCT + 1));
     }
     let mut s = parts.join(" * ");
     let mut dens: Vec<String> = Vec::new();
@@ -98,7 +90,7 @@ fn product(p: &mut Pool, id: Id) -> (String, u8) {
         dens.push(d.to_string());
     }
     for &f in &fr.den {
-        dens.push(expr(p, f, PRODUCT + 1));
+        dens.push(Plain::expr(p, f, PRODUCT + 1));
     }
     if !dens.is_empty() {
         let d = if dens.len() == 1 {
@@ -113,9 +105,4 @@ fn product(p: &mut Pool, id: Id) -> (String, u8) {
     } else {
         (s, PRODUCT)
     }
-}
-
-fn expr(p: &mut Pool, id: Id, outer: u8) -> String {
-    let (s, prec) = expr_prec(p, id);
-    paren(s, prec, outer)
 }
