@@ -14,27 +14,59 @@ fn settings(description: &str) -> insta::Settings {
     s
 }
 
+/// Checks one snapshot without stopping at the first difference: every changed snapshot of
+/// an edit gets its `.snap.new` in one run, so `cargo insta review` shows them all. The failed
+/// snapshots' names are collected in `failed`.
+fn check(failed: &mut Vec<String>, name: String, description: String, value: &str) {
+    let outcome = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+        settings(&description).bind(|| insta::assert_snapshot!(name.clone(), value));
+    }));
+    if outcome.is_err() {
+        failed.push(name);
+    }
+}
+
+/// Fails the test when any snapshot differed, naming them all.
+fn all_passed(failed: Vec<String>) {
+    assert!(failed.is_empty(), "snapshots differ: {}", failed.join(", "));
+}
+
 /// Table 3 and Table 4 of every model of the catalog, plain text and LaTeX.
 #[test]
 fn equations_of_every_model() {
+    let mut failed = Vec::new();
     for e in CATALOG {
-        let key = e.key();
-        let name = e.name;
-        settings(&format!(
-            "{name}: Lagrange's equations derived from the energies, grouped as Table 3"
-        ))
-        .bind(|| {
-            insta::assert_snapshot!(format!("{key}_table3_plain"), e.equations);
-            insta::assert_snapshot!(format!("{key}_table3_latex"), e.equations_latex);
-        });
-        settings(&format!(
-            "{name}: Jacobian linearization about q_0 (base at rest), grouped as Table 4"
-        ))
-        .bind(|| {
-            insta::assert_snapshot!(format!("{key}_table4_plain"), e.linear_equations);
-            insta::assert_snapshot!(format!("{key}_table4_latex"), e.linear_equations_latex);
-        });
+        let (key, name) = (e.key(), e.name);
+        let table3 =
+            format!("{name}: Lagrange's equations derived from the energies, grouped as Table 3");
+        let table4 =
+            format!("{name}: Jacobian linearization about q_0 (base at rest), grouped as Table 4");
+        check(
+            &mut failed,
+            format!("{key}_table3_plain"),
+            table3.clone(),
+            e.equations,
+        );
+        check(
+            &mut failed,
+            format!("{key}_table3_latex"),
+            table3,
+            e.equations_latex,
+        );
+        check(
+            &mut failed,
+            format!("{key}_table4_plain"),
+            table4.clone(),
+            e.linear_equations,
+        );
+        check(
+            &mut failed,
+            format!("{key}_table4_latex"),
+            table4,
+            e.linear_equations_latex,
+        );
     }
+    all_passed(failed);
 }
 
 fn generated_code(source: &str, name: &str) -> String {
@@ -47,18 +79,21 @@ fn generated_code(source: &str, name: &str) -> String {
 /// reviewable.
 #[test]
 fn generated_rust_of_every_model() {
+    let mut failed = Vec::new();
     for e in CATALOG {
-        settings(&format!(
+        let description = format!(
             "{}: generated Rust (pretty-printed), so code changes are reviewable",
             e.name
-        ))
-        .bind(|| {
-            insta::assert_snapshot!(
-                format!("{}_generated_rust", e.key()),
-                generated_code(e.source, e.name)
-            );
-        });
+        );
+        let code = generated_code(e.source, e.name);
+        check(
+            &mut failed,
+            format!("{}_generated_rust", e.key()),
+            description,
+            &code,
+        );
     }
+    all_passed(failed);
 }
 
 #[test]
