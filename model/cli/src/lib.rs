@@ -36,20 +36,53 @@ where
     let cli = match Cli::try_parse_from(args) {
         Ok(c) => c,
         Err(e) => {
+            // `--help` and `--version` are "errors" that print to stdout; their output must
+            // reach it like any other.
             let code = e.exit_code();
-            let _ = e.print();
-            return code;
+            let printed = if e.use_stderr() {
+                e.print()
+            } else {
+                write_stdout(&e.render().to_string())
+            };
+            return match printed {
+                Ok(()) => code,
+                Err(e) => stdout_failure(&e),
+            };
         }
     };
     match run(&cli) {
-        Ok(text) => {
-            print!("{text}");
-            0
-        }
+        Ok(text) => match write_stdout(&text) {
+            Ok(()) => 0,
+            Err(e) => stdout_failure(&e),
+        },
         Err(e) => {
             eprintln!("error: {e}");
             1
         }
+    }
+}
+
+/// Exit status of a process whose standard output was closed by its reader: 128 + SIGPIPE,
+/// what a shell reports for a program the signal ended (Rust ignores SIGPIPE, so the write
+/// returns `BrokenPipe` instead).
+pub const EXIT_BROKEN_PIPE: i32 = 141;
+
+/// Writes `text` to standard output (locked, flushed), returning any failure.
+fn write_stdout(text: &str) -> std::io::Result<()> {
+    use std::io::Write;
+    let mut out = std::io::stdout().lock();
+    out.write_all(text.as_bytes())?;
+    out.flush()
+}
+
+/// What a failed write to standard output ends with: a closed pipe (`headneck ... | head`)
+/// quietly with [`EXIT_BROKEN_PIPE`]; anything else (a full disk) with a message and status 1.
+fn stdout_failure(e: &std::io::Error) -> i32 {
+    if e.kind() == std::io::ErrorKind::BrokenPipe {
+        EXIT_BROKEN_PIPE
+    } else {
+        eprintln!("error: cannot write to standard output: {e}");
+        1
     }
 }
 
