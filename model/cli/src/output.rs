@@ -26,6 +26,14 @@ pub fn emit(table: &Table, out: &OutputArgs) -> Result<String, CliError> {
 
 /// Writes `table` where `out` asks for it (CSV and/or JSON).
 pub fn write_files(table: &Table, out: &OutputArgs) -> Result<(), CliError> {
+    if let (Some(c), Some(j)) = (&out.csv, &out.json) {
+        if same_file(c, j) {
+            return Err(CliError::msg(format!(
+                "--csv and --json name the same file `{}`: one would overwrite the other",
+                c.display()
+            )));
+        }
+    }
     if let Some(p) = &out.csv {
         write(p, &table.csv())?;
     }
@@ -52,4 +60,20 @@ pub fn progress(quiet: bool, len: Option<u64>, msg: &'static str) -> indicatif::
     };
     pb.set_message(msg);
     pb
+}
+
+/// Whether two paths name one file: the same directory (after resolving links and `..`) and
+/// the same file name, whether or not the file exists yet.
+fn same_file(a: &Path, b: &Path) -> bool {
+    let identity = |p: &Path| {
+        let dir = match p.parent() {
+            Some(d) if !d.as_os_str().is_empty() => d.to_path_buf(),
+            _ => std::path::PathBuf::from("."),
+        };
+        Some((dir.canonicalize().ok()?, p.file_name()?.to_owned()))
+    };
+    match (identity(a), identity(b)) {
+        (Some(x), Some(y)) => x == y,
+        _ => std::path::absolute(a).ok() == std::path::absolute(b).ok(),
+    }
 }

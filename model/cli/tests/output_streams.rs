@@ -26,8 +26,17 @@ fn a_closed_pipe_ends_quietly_with_the_sigpipe_status() {
             .unwrap();
         let status = child.wait().unwrap();
         let mut stderr = String::new();
-        child.stderr.take().unwrap().read_to_string(&mut stderr).unwrap();
-        assert_eq!(status.code(), Some(headneck::EXIT_BROKEN_PIPE), "{args:?}: {stderr}");
+        child
+            .stderr
+            .take()
+            .unwrap()
+            .read_to_string(&mut stderr)
+            .unwrap();
+        assert_eq!(
+            status.code(),
+            Some(headneck::EXIT_BROKEN_PIPE),
+            "{args:?}: {stderr}"
+        );
         assert!(!stderr.contains("panicked"), "{args:?}: {stderr}");
         assert!(stderr.is_empty(), "{args:?} should end quietly: {stderr}");
     }

@@ -5,7 +5,7 @@ use model::analysis::frf::{components, linear_grid};
 use thesis::study::{case_response, CaseResponse, Inputs, Peak, StudyError};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, spring_of};
+use super::{case_named, damping_ratio, spring_of};
 use crate::args::FrfArgs;
 use crate::output::write_files;
 use crate::table::{num, Table};
@@ -39,6 +39,7 @@ fn check(a: &FrfArgs) -> Result<(), CliError> {
             a.from, a.to
         )));
     }
+    damping_ratio(a.damping)?;
     if !(2..=MAX_POINTS).contains(&a.points) {
         return Err(CliError::msg(format!(
             "--points must be between 2 and {MAX_POINTS}, got {}",

@@ -28,6 +28,18 @@ pub fn case_named(name: &str) -> Result<HelmetCase, CliError> {
     })
 }
 
+/// `--damping`, checked: a modal damping ratio in `[0, 1)`, so every mode is underdamped (what
+/// the damped modes and the frequency response with modal damping assume).
+pub fn damping_ratio(d: f64) -> Result<f64, CliError> {
+    if d.is_finite() && (0.0..1.0).contains(&d) {
+        Ok(d)
+    } else {
+        Err(CliError::msg(format!(
+            "--damping must be a modal damping ratio in [0, 1) (underdamped modes), got {d}"
+        )))
+    }
+}
+
 /// The head spring of a run: `--beta` (N·cm/rad, checked), or the one for head bobbing at the
 /// thesis's frequency.
 pub fn spring_of(args: &CaseArgs) -> Result<HeadSpring, CliError> {

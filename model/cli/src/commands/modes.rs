@@ -3,7 +3,7 @@
 use thesis::study::{case_modes, CaseModes, Inputs};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, spring_of};
+use super::{case_named, damping_ratio, spring_of};
 use crate::args::ModesArgs;
 use crate::output::emit;
 use crate::table::{num, Table};
@@ -11,14 +11,9 @@ use crate::CliError;
 
 /// Runs `modes`.
 pub fn run(a: &ModesArgs, inp: &Inputs) -> Result<String, CliError> {
-    if !(a.damping.is_finite() && (0.0..1.0).contains(&a.damping)) {
-        return Err(CliError::msg(format!(
-            "--damping must be a modal damping ratio in [0, 1) (underdamped modes), got {}",
-            a.damping
-        )));
-    }
+    let damping = damping_ratio(a.damping)?;
     let case = case_named(&a.case.case)?;
-    let m = case_modes(inp, case, a.case.model.0, spring_of(&a.case)?, a.damping)?;
+    let m = case_modes(inp, case, a.case.model.0, spring_of(&a.case)?, damping)?;
     let head = format!(
         "case {}, {:?} model, beta_thetaH = {:.2} N cm/rad (stable for beta > {:.2} N cm/rad)\n",
         case.name(),
