@@ -16,12 +16,19 @@ struct Samples {
     time: Vec<f64>,
     input: Vec<f64>,
     output: Vec<f64>,
+    /// The file's 1-based line of each sample, for messages.
+    lines: Vec<usize>,
 }
+
+/// How far an interval between samples may stray from the mean interval, relative to it:
+/// times printed with a few digits (1024 Hz rounded to microseconds strays by up to 0.1%) are
+/// uniform; a dropped or repeated sample (100%) is not. Welch's method uses the mean interval.
+const SPACING_TOLERANCE: f64 = 0.01;
 
 /// Runs `spectra`.
 pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
     let s = parse(&a.input, &read(&a.input, "record")?)?;
-    let dt = sample_interval(&a.input, &s.time)?;
+    let dt = sample_interval(&a.input, &s.time, &s.lines)?;
     let sp = cross_spectra(&s.input, &s.output, 1.0 / dt, &WelchOptions::new(a.segment))
         .map_err(CliError::from_source)?;
     let mut t = Table::new(&[
@@ -67,33 +74,41 @@ fn parse(path: &Path, text: &str) -> Result<Samples, CliError> {
         time,
         input,
         output,
+        lines: table.lines,
     })
 }
 
-/// The record's sample interval, checked: at least two samples, increasing and uniform times.
-fn sample_interval(path: &Path, t: &[f64]) -> Result<f64, CliError> {
+/// The record's sample interval, checked: at least two samples, increasing times, and every
+/// interval within [`SPACING_TOLERANCE`] of the mean one. `lines` are the samples' file lines.
+fn sample_interval(path: &Path, t: &[f64], lines: &[usize]) -> Result<f64, CliError> {
     if t.len() < 2 {
         return Err(CliError::msg(format!(
             "{}: fewer than 2 samples",
             path.display()
         )));
     }
-    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
-    if dt.is_nan() || dt <= 0.0 {
+    let at = |k: usize| lines.get(k).copied().unwrap_or(k + 1);
+    if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
         return Err(CliError::msg(format!(
-            "{}: times must increase",
-            path.display()
+            "{} line {}: times must increase (time {} after {})",
+            path.display(),
+            at(k + 1),
+            t[k + 1],
+            t[k]
         )));
     }
+    let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
     if let Some(k) = t
         .windows(2)
-        .position(|w| ((w[1] - w[0]) - dt).abs() > 1e-6 * dt)
+        .position(|w| ((w[1] - w[0]) - dt).abs() > SPACING_TOLERANCE * dt)
     {
         return Err(CliError::msg(format!(
-            "{}: samples are not uniformly spaced (interval {} at sample {}, mean {dt})",
+            "{} line {}: samples are not uniformly spaced (interval {} s before this sample, \
+             mean {dt} s; at most {}% deviation is accepted)",
             path.display(),
+            at(k + 1),
             t[k + 1] - t[k],
-            k + 1
+            SPACING_TOLERANCE * 100.0
         )));
     }
     Ok(dt)

@@ -1,0 +1,124 @@
+//! Inputs a user types or feeds: what one command refused and another accepted is refused
+//! everywhere, before any work or file is written; what is normal data is accepted.
+
+use std::process::Command;
+
+fn headneck(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_headneck"))
+        .arg("--quiet")
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+fn refused(args: &[&str], message: &str) {
+    let out = headneck(args);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{args:?}: {stderr}");
+    assert!(stderr.contains(message), "{args:?}: {stderr}");
+}
+
+#[test]
+fn damping_outside_the_underdamped_range_is_refused_by_frf_as_by_modes() {
+    for d in ["5", "1", "-0.1", "NaN"] {
+        for cmd in ["modes", "frf"] {
+            refused(
+                &[cmd, "--case", "center", "--damping", d],
+                "--damping must be a modal damping ratio in [0, 1)",
+            );
+        }
+    }
+    let out = headneck(&[
+        "frf",
+        "--case",
+        "center",
+        "--damping",
+        "0.5",
+        "--points",
+        "3",
+    ]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+}
+
+#[test]
+fn csv_and_json_into_one_file_is_refused() {
+    let dir = std::env::temp_dir().join(format!("headneck-refusals-{}", std::process::id()));
+    std::fs::create_dir_all(dir.join("sub")).unwrap();
+    let f = dir.join("out.txt");
+    let f = f.to_str().unwrap();
+    let other = dir.join("sub").join("..").join("out.txt");
+    for (csv, json) in [(f, f), (f, other.to_str().unwrap())] {
+        refused(
+            &["cases", "--csv", csv, "--json", json],
+            "--csv and --json name the same file",
+        );
+    }
+    assert!(!std::path::Path::new(f).exists(), "nothing is written");
+    let json = dir.join("out.json");
+    let out = headneck(&["cases", "--csv", f, "--json", json.to_str().unwrap()]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    std::fs::remove_dir_all(&dir).unwrap();
+}
+
+fn record(name: &str, text: &str) -> std::path::PathBuf {
+    let p = std::env::temp_dir().join(format!("headneck-inputs-{}-{name}", std::process::id()));
+    std::fs::write(&p, text).unwrap();
+    p
+}
+
+#[test]
+fn spectra_accepts_times_rounded_to_microseconds_and_names_bad_lines() {
+    // 1024 Hz, times printed to 1 us (each interval strays by up to 0.1%); output = 2 input.
+    let mut text = String::from("time_s,input,output\n");
+    for i in 0..4096 {
+        let t = i as f64 / 1024.0;
+        let x = (30.0 * t).sin() + 0.3 * (7.0 * t).cos();
+        text.push_str(&format!("{t:.6},{x},{}\n", 2.0 * x));
+    }
+    let p = record("rounded.csv", &text);
+    let out = headneck(&["spectra", "--input", p.to_str().unwrap()]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(stdout.contains("fs = 1024.000 Hz"), "{stdout}");
+    // Every row: |H1| = 2 and coherence 1 (y = 2x exactly).
+    let rows: Vec<Vec<f64>> = stdout
+        .lines()
+        .filter_map(|l| {
+            let v: Option<Vec<f64>> = l.split_whitespace().map(|c| c.parse().ok()).collect();
+            v.filter(|v| v.len() == 7)
+        })
+        .collect();
+    assert!(rows.len() > 10, "{stdout}");
+    for r in &rows {
+        assert!(
+            (r[5] - 2.0).abs() < 1e-4 && (r[6] - 1.0).abs() < 1e-4,
+            "{r:?}"
+        );
+    }
+
+    let nan = record("nan.csv", "time,input,output\n0,1,1\nnan,1,1\n0.2,1,1\n");
+    refused(&["spectra", "--input", nan.to_str().unwrap()], "line 3");
+    let back = record(
+        "back.csv",
+        "# a comment\ntime,input,output\n0,1,1\n0.1,1,1\n0.05,1,1\n",
+    );
+    refused(
+        &["spectra", "--input", back.to_str().unwrap()],
+        "line 5: times must increase",
+    );
+    for p in [p, nan, back] {
+        std::fs::remove_file(p).unwrap();
+    }
+}
