@@ -60,7 +60,7 @@ fn generate_fixture() -> Generated {
     let c = damping_matrix(&lin.m0, &lin.c0, &lin.k0, Damping::Modal { ratio: RATIO }).unwrap();
     let f = grid();
     let frf = frequency_response(&lin, &c, &f).unwrap();
-    let z = HeadNeck4::CHANNELS.iter().position(|n| *n == "z").unwrap();
+    let z = HeadNeck4::CHANNEL_Z;
     let value = add_noise(&frf.series(HeadNeck4::Q_THETA_H, z), NOISE, SEED);
     let modes = target
         .frequencies_hz
