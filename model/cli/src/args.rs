@@ -261,7 +261,12 @@ pub struct FitArgs {
 /// `report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
-    /// Output directory (created if missing).
+    /// Output directory. The report is built beside it and moved into place whole; an empty
+    /// directory or an earlier report there is replaced.
     #[arg(long, value_name = "DIR")]
     pub out: PathBuf,
+    /// Also replace a non-empty directory that is not an earlier report (its files are
+    /// deleted).
+    #[arg(long)]
+    pub force: bool,
 }

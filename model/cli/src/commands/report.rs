@@ -7,5 +7,5 @@ use crate::CliError;
 
 /// Runs `report`.
 pub fn run(a: &ReportArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
-    crate::report::write_report(&a.out, inp, quiet)
+    crate::report::write_report(&a.out, inp, quiet, a.force)
 }

@@ -8,6 +8,7 @@
 mod charts;
 pub mod page;
 mod sections;
+pub mod staging;
 
 use std::path::Path;
 
@@ -16,29 +17,31 @@ use thesis::study::Inputs;
 use crate::output::progress;
 use crate::{write, CliError};
 use page::Page;
+use staging::Staging;
 
-/// Writes the report and returns a summary for the terminal.
-pub fn write_report(out: &Path, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
-    std::fs::create_dir_all(out).map_err(|e| {
-        CliError::context(
-            format!("cannot create the output directory `{}`", out.display()),
-            e,
-        )
-    })?;
-    // Fail early, before any work, if the directory is not writable.
-    write(&out.join(".write-test"), "")?;
-    let _ = std::fs::remove_file(out.join(".write-test"));
+/// Writes the report and returns a summary for the terminal. The report is built in a
+/// staging directory and moved into `out` whole ([`staging`]); `force` replaces a non-empty
+/// `out` that is not an earlier report.
+pub fn write_report(
+    out: &Path,
+    inp: &Inputs,
+    quiet: bool,
+    force: bool,
+) -> Result<String, CliError> {
+    let staging = Staging::new(out, force)?;
+    let dir = staging.dir().to_path_buf();
     let pb = progress(quiet, Some(sections::STEPS), "report");
-    let mut page = Page::new(out.to_path_buf());
+    let mut page = Page::new(dir.clone());
     sections::write_all(&mut page, inp, &|| pb.inc(1))?;
     pb.finish_and_clear();
     let assumptions = assumptions(inp);
     let values: Vec<(&str, &str)> = assumptions.iter().map(|(k, v)| (*k, v.as_str())).collect();
-    write(&out.join("index.html"), &page.index(&values))?;
+    write(&dir.join("index.html"), &page.index(&values))?;
+    let files = page.file_count();
+    staging.commit()?;
     Ok(format!(
-        "report written to {} ({} files and index.html)\n",
-        out.display(),
-        page.file_count()
+        "report written to {} ({files} files and index.html)\n",
+        out.display()
     ))
 }
 
