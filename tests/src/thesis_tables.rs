@@ -552,8 +552,27 @@ pub struct Finding {
     pub covers: Vec<String>,
     /// Other comparison in which every covered group must be equal (machine-checked evidence).
     pub equal_in: Option<String>,
+    /// Covered groups (`<block> | <group>`) that are zero on both sides of the `equal_in`
+    /// comparison (so it has no such group): claimed explicitly, never assumed from absence.
+    pub zero_in_both: Vec<String>,
     /// Evidence text.
     pub evidence: String,
+}
+
+/// The keys of a finding's lines; any other `word:` at the start of a line is an error, so a
+/// misspelled key cannot turn into evidence text.
+pub const FINDING_KEYS: [&str; 4] = ["title", "covers", "equal-in", "zero-in-both"];
+
+/// `Some(word)` when the line starts with `word:` (letters, digits, `-`, `_`) that is not one
+/// of [`FINDING_KEYS`] followed by a space or the end of the line.
+fn unknown_key(line: &str) -> Option<&str> {
+    let (word, rest) = line.split_once(':')?;
+    let looks_like_key = !word.is_empty()
+        && word
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '-' || c == '_');
+    let known = FINDING_KEYS.contains(&word) && rest.starts_with(' ');
+    (looks_like_key && !known).then_some(word)
 }
 
 /// Parses the findings file.
@@ -582,6 +601,7 @@ pub fn parse_findings(text: &str) -> Result<Vec<Finding>, String> {
                 title: String::new(),
                 covers: Vec::new(),
                 equal_in: None,
+                zero_in_both: Vec::new(),
                 evidence: String::new(),
             });
             continue;
@@ -597,7 +617,18 @@ pub fn parse_findings(text: &str) -> Result<Vec<Finding>, String> {
         } else if let Some(c) = line.strip_prefix("covers: ") {
             f.covers.push(c.trim().to_string());
         } else if let Some(c) = line.strip_prefix("equal-in: ") {
+            if f.equal_in.is_some() {
+                return Err(format!("line {}: a second `equal-in`", i + 1));
+            }
             f.equal_in = Some(c.trim().to_string());
+        } else if let Some(c) = line.strip_prefix("zero-in-both: ") {
+            f.zero_in_both.push(c.trim().to_string());
+        } else if let Some(key) = unknown_key(line) {
+            return Err(format!(
+                "line {}: unknown key `{key}:` (keys: {})",
+                i + 1,
+                FINDING_KEYS.join(", ")
+            ));
         } else if !line.trim().is_empty() {
             if !f.evidence.is_empty() {
                 f.evidence.push(' ');

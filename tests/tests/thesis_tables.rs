@@ -12,6 +12,15 @@ const TABLE4: &str = include_str!("../thesis/table4.txt");
 
 const FINDINGS: &str = include_str!("../thesis/findings.txt");
 
+/// The comparisons of [`compare_all`], the only values an `equal-in:` line may name.
+const COMPARISONS: [&str; 5] = [
+    "table2",
+    "table3",
+    "table3-from-table2",
+    "table4",
+    "table4-from-table3",
+];
+
 struct Comparison {
     report: String,
     summary: String,
@@ -119,6 +128,7 @@ fn compare_all() -> Comparison {
             &c4_t3,
         ),
     ];
+    assert_eq!(sections.map(|s| s.1), COMPARISONS);
     let mut summary =
         String::from("| comparison | groups equal | groups compared |\n|---|---:|---:|\n");
     let mut body = String::new();
@@ -226,8 +236,21 @@ fn render_errata(c: &Comparison, findings: &[Finding]) -> String {
         s.push_str("\n\n");
         if let Some(e) = &f.equal_in {
             s.push_str(&format!(
-                "*Machine-checked:* every group above is equal in the comparison `{e}`.\n\n"
+                "*Machine-checked:* every group above is equal in the comparison `{e}`"
             ));
+            if !f.zero_in_both.is_empty() {
+                let zero: Vec<String> = f
+                    .zero_in_both
+                    .iter()
+                    .map(|z| format!("`{}`", z.replace(" | ", " / ")))
+                    .collect();
+                s.push_str(&format!(
+                    "; {} {} zero on both sides there (printed as zero, and absent from it)",
+                    zero.join(" and "),
+                    if zero.len() == 1 { "is" } else { "are" }
+                ));
+            }
+            s.push_str(".\n\n");
         }
     }
     s.push_str("## How the thesis's linearization differs in method\n\n");
@@ -239,6 +262,94 @@ fn render_errata(c: &Comparison, findings: &[Finding]) -> String {
     s
 }
 
+/// What is wrong with a finding's machine-checked evidence: every covered group must be a
+/// group of the `equal-in` comparison and equal there, except the groups the finding names in
+/// `zero-in-both` (a covered group that is zero on both sides there, so the comparison has no
+/// such group: Table 3 prints no such term and neither does the other side). A misspelled
+/// comparison or group, or a group missing without being claimed zero, is an error.
+fn equal_in_errors(c: &Comparison, f: &Finding) -> Vec<String> {
+    let mut errors = Vec::new();
+    let rest_of = |k: &str| {
+        k.split_once(" | ")
+            .map_or(String::new(), |r| r.1.to_string())
+    };
+    let covered: Vec<String> = f.covers.iter().map(|k| rest_of(k)).collect();
+    let Some(other) = &f.equal_in else {
+        if !f.zero_in_both.is_empty() {
+            errors.push(format!("{}: `zero-in-both` without `equal-in`", f.id));
+        }
+        return errors;
+    };
+    if !COMPARISONS.contains(&other.as_str()) {
+        errors.push(format!(
+            "{}: `equal-in: {other}` is not a comparison (one of {COMPARISONS:?})",
+            f.id
+        ));
+        return errors;
+    }
+    for z in &f.zero_in_both {
+        if !covered.contains(z) {
+            errors.push(format!(
+                "{}: `zero-in-both: {z}` is not a covered group",
+                f.id
+            ));
+        }
+    }
+    for (k, rest) in f.covers.iter().zip(&covered) {
+        let key = format!("{other} | {rest}");
+        let claimed_zero = f.zero_in_both.contains(rest);
+        match (c.groups.get(&key), claimed_zero) {
+            (Some((_, _, true)), false) => {}
+            (Some((p, d, false)), _) => {
+                errors.push(format!("{}: `{key}` is not equal: {p} vs {d}", f.id))
+            }
+            (Some((p, d, true)), true) => errors.push(format!(
+                "{}: `{key}` is claimed zero on both sides but is {p} vs {d}",
+                f.id
+            )),
+            // Absent from the comparison: zero on both sides there. The covered group's
+            // printed side must be zero too (the same printed table is compared).
+            (None, true) => {
+                if c.groups.get(k).map(|g| g.0.as_str()) != Some("0") {
+                    errors.push(format!("{}: `{k}` is printed, not zero", f.id));
+                }
+            }
+            (None, false) => errors.push(format!(
+                "{}: `{key}` is not a group of `{other}` (if it is zero on both sides there, \
+                 say so with `zero-in-both: {rest}`)",
+                f.id
+            )),
+        }
+    }
+    errors
+}
+
+#[test]
+fn equal_in_evidence_cannot_pass_by_a_misspelling() {
+    let c = compare_all();
+    let findings = parse_findings(FINDINGS).unwrap();
+    let t33 = findings.iter().find(|f| f.id == "T3-3").unwrap();
+    assert!(equal_in_errors(&c, t33).is_empty());
+    // A misspelled comparison.
+    let mut bad = t33.clone();
+    bad.equal_in = Some("table3-from-tabel2".into());
+    assert_eq!(equal_in_errors(&c, &bad).len(), 1);
+    // A group that is zero on both sides but not claimed so.
+    let mut bad = t33.clone();
+    bad.zero_in_both.pop();
+    assert_eq!(equal_in_errors(&c, &bad).len(), 1);
+    // A group claimed zero on both sides that is not.
+    let mut bad = t33.clone();
+    bad.zero_in_both
+        .push("phi_n | coefficient of dt(dt(theta_h))".into());
+    assert_eq!(equal_in_errors(&c, &bad).len(), 1);
+    // A misspelled key is a parse error, not evidence text.
+    for key in ["equal_in", "equal-in:x", "zero-in-bth"] {
+        let text = format!("## X misprint\ntitle: t\n{key}: table3\n");
+        assert!(parse_findings(&text).is_err(), "{key}");
+    }
+}
+
 #[test]
 fn every_difference_is_classified_and_the_errata_are_current() {
     let c = compare_all();
@@ -246,22 +357,18 @@ fn every_difference_is_classified_and_the_errata_are_current() {
     let diff_keys: std::collections::BTreeSet<&String> =
         c.differences.iter().map(|d| &d.0).collect();
     let mut covered = std::collections::BTreeSet::new();
+    let mut unproven = Vec::new();
     for f in &findings {
         for k in &f.covers {
             assert!(diff_keys.contains(k), "{}: `{k}` is not a difference", f.id);
             covered.insert(k.clone());
-            if let Some(other) = &f.equal_in {
-                let mut parts = k.splitn(2, " | ");
-                let _table = parts.next();
-                let rest = parts.next().unwrap();
-                let key = format!("{other} | {rest}");
-                // A group absent from a comparison is zero on both sides there: equal.
-                if let Some((p, d, eq)) = c.groups.get(&key) {
-                    assert!(eq, "{}: `{key}` is not equal: {p} vs {d}", f.id);
-                }
-            }
         }
+        unproven.extend(equal_in_errors(&c, f));
     }
+    assert!(
+        unproven.is_empty(),
+        "`equal-in` evidence that does not hold: {unproven:#?}"
+    );
     let missing: Vec<&&String> = diff_keys
         .iter()
         .filter(|k| !covered.contains(**k))
