@@ -141,14 +141,25 @@ fn linear_matrices_are_finite_differences_of_the_generated_residual() {
                 ),
             );
         }
-        let scale = 1.0 + lin.k0.norm();
-        assert!(
-            (fd_k - lin.k0).norm() < 1e-6 * scale,
-            "K0\n{fd_k}\n{}",
-            lin.k0
-        );
-        assert!((fd_c - lin.c0).norm() < 1e-6 * scale, "C0");
-        assert!((fd_m - lin.m0).norm() < 1e-6 * scale, "M0");
+        // Each matrix against its own size. The residual is linear in q'' and (at q' = 0)
+        // even in q', so the central differences of M0 and C0 are exact but for rounding:
+        // eps |r| / (2h) ~ 1e-10 |r0| per entry, 4e-10 |r0| over a 4 x 4 matrix (observed
+        // at most 1.4e-10 |r0|, |r0| ~ 7-50 here). K0's also has the truncation error
+        // h^2 |d3r/dq3| / 6 ~ 1e-11 |K0|. The bound 1e-9 (|matrix| + |r0|) still admits an
+        // error of ~5e-8 (3e-7 of |M0| ~ 0.1, 1e-9 of |K0| ~ 50); the former common scale
+        // 1e-6 (1 + |K0|) let M0 be wrong by 5e-5, 5e-4 of its size.
+        let rounding = r0.norm();
+        for (name, fd, m) in [
+            ("K0", &fd_k, &lin.k0),
+            ("C0", &fd_c, &lin.c0),
+            ("M0", &fd_m, &lin.m0),
+        ] {
+            let (err, tol) = ((fd - m).norm(), 1e-9 * (m.norm() + rounding));
+            assert!(
+                err < tol,
+                "{name}: |fd - {name}| = {err:e} >= {tol:e}\n{fd}\n{m}"
+            );
+        }
         for c in 0..3 {
             let mut plus = rest;
             plus.acceleration[c] = h;
@@ -158,7 +169,8 @@ fn linear_matrices_are_finite_differences_of_the_generated_residual() {
                 - HeadNeck4::residual(&p, &q0, &zero, &zero, &minus))
                 / (2.0 * h);
             assert!(
-                (fd - lin.b0.column(c)).norm() < 1e-6 * (1.0 + fd.norm()),
+                // Linear in the base acceleration: rounding only (see above).
+                (fd - lin.b0.column(c)).norm() < 1e-9 * (fd.norm() + rounding),
                 "B0 column {c}"
             );
         }

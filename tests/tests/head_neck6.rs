@@ -120,23 +120,44 @@ fn linear_matrices_are_finite_differences_of_the_residual() {
     let zero = SVector::<f64, 6>::zeros();
     let rest = Base::<3>::at_rest();
     let h = 1e-6;
+    let r0 = HeadNeck6::residual(&p6, &q0, &zero, &zero, &rest);
+    assert!((r0 - lin.r0).norm() < 1e-12 * (1.0 + r0.norm()), "r0");
+    // Central differences with h = 1e-6: rounding eps |r| / h ~ 1e-10 |r0|, and for K0 the
+    // truncation h^2 |d3r/dq3| / 6 ~ 1e-12 |K0|; the residual is linear in q'' and in the base
+    // acceleration and even in q' at q' = 0, so M0, B0 and C0 have rounding error only. Each
+    // column is checked against its own matrix's size: 1e-9 (|matrix| + |r0|), which admits
+    // an error of about 1e-9 of the matrix (r0 ~ 0 at this equilibrium; the former
+    // 1e-6 (1 + |K0|) for M0 let it be wrong by ~1e-4).
+    let tol = |m: f64| 1e-9 * (m + r0.norm());
+    let column = |m: &dyn Fn(&SVector<f64, 6>) -> SVector<f64, 6>, e: SVector<f64, 6>| {
+        (m(&e) - m(&(-e))) / (2.0 * h)
+    };
     for j in 0..6 {
         let mut e = zero;
         e[j] = h;
-        let fd = (HeadNeck6::residual(&p6, &(q0 + e), &zero, &zero, &rest)
-            - HeadNeck6::residual(&p6, &(q0 - e), &zero, &zero, &rest))
-            / (2.0 * h);
-        assert!(
-            (fd - lin.k0.column(j)).norm() < 1e-6 * (1.0 + lin.k0.norm()),
-            "K0 column {j}"
+        let fd = column(
+            &|d| HeadNeck6::residual(&p6, &(q0 + d), &zero, &zero, &rest),
+            e,
         );
-        let fd = (HeadNeck6::residual(&p6, &q0, &zero, &e, &rest)
-            - HeadNeck6::residual(&p6, &q0, &zero, &(-e), &rest))
-            / (2.0 * h);
-        assert!(
-            (fd - lin.m0.column(j)).norm() < 1e-6 * (1.0 + lin.m0.norm()),
-            "M0 column {j}"
-        );
+        let err = (fd - lin.k0.column(j)).norm();
+        assert!(err < tol(lin.k0.norm()), "K0 column {j}: {err:e}");
+        let fd = column(&|d| HeadNeck6::residual(&p6, &q0, d, &zero, &rest), e);
+        let err = (fd - lin.c0.column(j)).norm();
+        assert!(err < tol(lin.c0.norm()), "C0 column {j}: {err:e}");
+        let fd = column(&|d| HeadNeck6::residual(&p6, &q0, &zero, d, &rest), e);
+        let err = (fd - lin.m0.column(j)).norm();
+        assert!(err < tol(lin.m0.norm()), "M0 column {j}: {err:e}");
+    }
+    for c in 0..3 {
+        let at = |a: f64| {
+            let mut base = rest;
+            base.acceleration[c] = a;
+            HeadNeck6::residual(&p6, &q0, &zero, &zero, &base)
+        };
+        let fd = (at(h) - at(-h)) / (2.0 * h);
+        let err = (fd - lin.b0.column(c)).norm();
+        assert!(err < tol(lin.b0.norm()), "B0 column {c}: {err:e}");
+        assert!(fd.norm() > 0.1, "channel {c} excites the model: {fd}");
     }
 }
 
