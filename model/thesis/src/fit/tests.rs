@@ -487,10 +487,29 @@ fn fit_of_the_4dof_fixture_with_the_input_gain_free_above_the_neck_modes() {
         assert!(v.is_finite());
     }
     assert!(r.beta > r.beta_min);
-    assert!((0.1..0.3).contains(&r.zeta), "{r:?}");
-    assert!((r.natural_frequency_hz - g.bobbing_hz).abs() < 0.5, "{r:?}");
-    // The 1-DOF beta is the one for its own 5 Hz mode, not the 4-DOF's beta.
-    assert!(rel(r.beta, beta_1dof_5hz) < 0.1, "{r:?}");
+    // Each estimate against what the fixture was made with, within 3 of its own standard
+    // errors (the scatter of the noise, checked by
+    // standard_errors_match_the_scatter_of_repeated_noisy_fits): the head-bobbing mode's
+    // frequency, its modal damping, and the 1-DOF beta for its own 5 Hz mode (not the
+    // 4-DOF's beta). The 1-DOF model's mismatch with the 4-DOF response in this band shows
+    // as 1-1.5 standard errors (f_n 5.06 +- 0.04 Hz, zeta 0.202 +- 0.012, beta 38.5 +- 0.6);
+    // 3 still admits f_n off by 2.4%, zeta by 20% and beta by 4.6% (formerly 10%, 0.1-0.3
+    // and 10%).
+    for (name, estimate, std, truth) in [
+        (
+            "f_n",
+            r.natural_frequency_hz,
+            r.natural_frequency_std_hz,
+            g.bobbing_hz,
+        ),
+        ("zeta", r.zeta, r.zeta_std, RATIO),
+        ("beta", r.beta, r.beta_std, beta_1dof_5hz),
+    ] {
+        assert!(
+            (estimate - truth).abs() < 3.0 * std,
+            "{name} = {estimate} +- {std}, made with {truth}: {r:?}"
+        );
+    }
     assert_eq!(r.points, 91);
 }
 
@@ -499,6 +518,9 @@ fn the_gain_free_estimate_depends_little_on_band_and_weighting() {
     let (props, a) = center();
     let d = read_frf_csv(FIXTURE).unwrap();
     let relative = inverse_magnitude_weights(&d);
+    let beta_1dof_5hz = beta_for_frequency(&props, ModelKind::OneDof, 5.0, &a)
+        .unwrap()
+        .beta;
     for lo in [1.0, 2.0, 2.5, 3.0, 3.5] {
         let band = band_weights(&d, lo, 25.0);
         let band_relative: Vec<f64> = band.iter().zip(&relative).map(|(b, r)| b * r).collect();
@@ -517,8 +539,14 @@ fn the_gain_free_estimate_depends_little_on_band_and_weighting() {
                  gain = {gain:6.2} +- {gain_std:4.2}, f_n = {:.3} Hz, relative rms {:.3}",
                 r.beta, r.beta_std, r.zeta, r.zeta_std, r.natural_frequency_hz, r.relative_rms
             );
-            assert!((r.natural_frequency_hz - 5.0).abs() < 0.5, "{r:?}");
-            assert!((0.1..0.3).contains(&r.zeta), "{r:?}");
+            // Over these bands and weightings the 1-DOF model's mismatch moves the estimates
+            // (f_n 5.04-5.17 Hz, zeta 0.161-0.228, beta 38.2-40.1 against 5 Hz, 0.19 and
+            // 37.6: the 1/|H| weighting lowers zeta, a higher band raises f_n); the bounds
+            // admit f_n off by 4%, zeta by 0.045 and beta by 7% (formerly 10%, 0.1-0.3 and
+            // no check of beta).
+            assert!((r.natural_frequency_hz - 5.0).abs() < 0.2, "{r:?}");
+            assert!((r.zeta - RATIO).abs() < 0.045, "{r:?}");
+            assert!(rel(r.beta, beta_1dof_5hz) < 0.07, "{r:?}");
         }
     }
 }
