@@ -61,13 +61,84 @@ fn generated_rust_of_every_model() {
     }
 }
 
-#[test]
-fn expansion_is_deterministic() {
+/// Set in the child processes of
+/// [`generated_code_and_equations_are_identical_across_processes`]: the file to write the
+/// generated code of the catalog to.
+const DETERMINISM_OUT: &str = "HEADNECK_DETERMINISM_OUT";
+
+/// The generated Rust of every model of the catalog, pretty-printed, in one text. It holds the
+/// equation texts (`EQUATIONS`, `EQUATIONS_LATEX`, `LINEAR_EQUATIONS`,
+/// `LINEAR_EQUATIONS_LATEX` of each model) as string literals.
+fn catalog_generated_code() -> String {
+    let mut s = String::new();
     for e in CATALOG {
-        let a = generated_code(e.source, e.name);
-        let b = generated_code(e.source, e.name);
-        assert_eq!(a, b, "{}", e.name);
+        s.push_str(&format!("==== {}\n", e.name));
+        s.push_str(&generated_code(e.source, e.name));
     }
+    s
+}
+
+/// The derivation uses `HashMap`s, whose hash seeds differ from process to process: two
+/// separate processes (this test binary, re-run on this test alone) must generate
+/// byte-identical code and equation texts for every model of the catalog.
+#[test]
+fn generated_code_and_equations_are_identical_across_processes() {
+    const NAME: &str = "generated_code_and_equations_are_identical_across_processes";
+    if let Some(path) = std::env::var_os(DETERMINISM_OUT) {
+        std::fs::write(path, catalog_generated_code()).expect("the child writes its output");
+        return;
+    }
+    let run = |i: usize| {
+        let path = std::path::Path::new(env!("CARGO_TARGET_TMPDIR"))
+            .join(format!("determinism-{}-{i}.rs", std::process::id()));
+        let status = std::process::Command::new(std::env::current_exe().unwrap())
+            .args(["--exact", NAME, "--test-threads=1", "--quiet"])
+            .env(DETERMINISM_OUT, &path)
+            .stdout(std::process::Stdio::null())
+            .status()
+            .expect("the test binary runs");
+        assert!(status.success(), "child {i} failed: {status}");
+        let text = std::fs::read_to_string(&path).expect("the child wrote its output");
+        std::fs::remove_file(&path).ok();
+        text
+    };
+    let (a, b) = (run(1), run(2));
+    for e in CATALOG {
+        assert!(
+            a.contains(&format!("==== {}\n", e.name)),
+            "{} generated",
+            e.name
+        );
+    }
+    let n = CATALOG.len();
+    for item in [
+        "const EQUATIONS: &'static str",
+        "const EQUATIONS_LATEX: &'static str",
+        "const LINEAR_EQUATIONS: &'static str",
+        "const LINEAR_EQUATIONS_LATEX: &'static str",
+    ] {
+        assert_eq!(
+            a.matches(item).count(),
+            n,
+            "every model's `{item}` is compared"
+        );
+    }
+    if let Some((line, (x, y))) = a
+        .lines()
+        .zip(b.lines())
+        .enumerate()
+        .find(|(_, (x, y))| x != y)
+    {
+        panic!(
+            "the two processes differ first at line {}:\n{x}\n{y}",
+            line + 1
+        );
+    }
+    assert_eq!(
+        a.len(),
+        b.len(),
+        "one process generated more than the other"
+    );
 }
 
 #[test]
