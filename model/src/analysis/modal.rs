@@ -288,6 +288,124 @@ mod tests {
         }
     }
 
+    /// `lambda^2 M + lambda C + K` is singular at an eigenvalue: its smallest singular value
+    /// relative to its largest.
+    fn quadratic_pencil_defect<const N: usize>(
+        m: &SMatrix<f64, N, N>,
+        c: &SMatrix<f64, N, N>,
+        k: &SMatrix<f64, N, N>,
+        l: nalgebra::Complex<f64>,
+    ) -> f64 {
+        let cx = |a: &SMatrix<f64, N, N>| a.map(|v| nalgebra::Complex::new(v, 0.0));
+        let q = cx(m) * (l * l) + cx(c) * l + cx(k);
+        let sv = DMatrix::from_fn(N, N, |i, j| q[(i, j)]).singular_values();
+        sv.min() / sv.max()
+    }
+
+    #[test]
+    fn non_proportional_damping_eigenvalues_solve_the_quadratic_eigenproblem() {
+        // A 3-DOF chain with a damper on the first mass and one between the last two: not
+        // proportional (the modal damping matrix has off-diagonal terms), so the modes are
+        // complex and the state-space solve cannot be replaced by an undamped-mode one.
+        let m = SMatrix::<f64, 3, 3>::from_diagonal(&nalgebra::Vector3::new(1.0, 2.0, 1.5));
+        let k = SMatrix::<f64, 3, 3>::new(
+            300.0, -100.0, 0.0, -100.0, 250.0, -150.0, 0.0, -150.0, 150.0,
+        );
+        let c = SMatrix::<f64, 3, 3>::new(4.0, 0.0, 0.0, 0.0, 1.5, -1.5, 0.0, -1.5, 1.5);
+        let phi = undamped_modes(&m, &k).unwrap().shapes;
+        let modal_c = phi.transpose() * dmatrix(&c) * &phi;
+        let off = (0..3)
+            .flat_map(|i| (0..3).filter(move |&j| j != i).map(move |j| (i, j)))
+            .map(|(i, j)| modal_c[(i, j)].abs())
+            .fold(0.0, f64::max);
+        assert!(
+            off > 0.1 * modal_c.diagonal().max(),
+            "non-proportional: {modal_c}"
+        );
+        let d = damped_modes(&m, &c, &k).unwrap();
+        assert_eq!(d.len(), 3);
+        for dm in &d {
+            let l = dm.eigenvalue;
+            // Each eigenvalue (and so its conjugate) is a root of det(l^2 M + l C + K).
+            let defect = quadratic_pencil_defect(&m, &c, &k, l);
+            assert!(defect < 1e-12, "{l}: defect {defect:e}");
+            assert!(l.im > 0.0 && dm.damped_hz > 0.0);
+            let two_pi = 2.0 * std::f64::consts::PI;
+            assert!((dm.natural_hz * two_pi - l.norm()).abs() < 1e-12 * l.norm());
+            assert!((dm.ratio + l.re / l.norm()).abs() < 1e-12);
+        }
+        assert!(d.windows(2).all(|w| w[0].natural_hz < w[1].natural_hz));
+        // The same eigenvalues from an independent solve (nalgebra's real Schur form of the
+        // state matrix built here), and the trace: the sum of all six eigenvalues is
+        // -trace(M^-1 C).
+        let minv = m.try_inverse().unwrap();
+        let mut a = nalgebra::DMatrix::<f64>::zeros(6, 6);
+        a.view_mut((0, 3), (3, 3))
+            .copy_from(&SMatrix::<f64, 3, 3>::identity());
+        a.view_mut((3, 0), (3, 3)).copy_from(&(-minv * k));
+        a.view_mut((3, 3), (3, 3)).copy_from(&(-minv * c));
+        let mut upper: Vec<nalgebra::Complex<f64>> = a
+            .complex_eigenvalues()
+            .iter()
+            .copied()
+            .filter(|z| z.im > 0.0)
+            .collect();
+        upper.sort_by(|x, y| x.norm().total_cmp(&y.norm()));
+        assert_eq!(upper.len(), 3);
+        for (dm, z) in d.iter().zip(&upper) {
+            assert!(
+                (dm.eigenvalue - z).norm() < 1e-10 * z.norm(),
+                "{} vs {z}",
+                dm.eigenvalue
+            );
+        }
+        let sum: f64 = d.iter().map(|dm| 2.0 * dm.eigenvalue.re).sum();
+        assert!((sum + (minv * c).trace()).abs() < 1e-10, "{sum}");
+    }
+
+    #[test]
+    fn overdamped_roots_pair_into_one_mode_of_a_proportionally_damped_system() {
+        // One DOF, zeta = 2: roots -omega (2 -+ sqrt 3), paired into omega_n = sqrt(l1 l2)
+        // and zeta = -(l1 + l2) / (2 omega_n).
+        let (m1, k1) = (
+            SMatrix::<f64, 1, 1>::new(2.0),
+            SMatrix::<f64, 1, 1>::new(800.0),
+        );
+        let c1 = SMatrix::<f64, 1, 1>::new(2.0 * 2.0 * 2.0 * 20.0);
+        let d = damped_modes(&m1, &c1, &k1).unwrap();
+        assert_eq!(d.len(), 1);
+        assert!((d[0].natural_hz * 2.0 * std::f64::consts::PI - 20.0).abs() < 1e-9);
+        assert!((d[0].ratio - 2.0).abs() < 1e-12);
+        assert_eq!(d[0].damped_hz, 0.0);
+        let fast = -20.0 * (2.0 + 3.0f64.sqrt());
+        assert!((d[0].eigenvalue.re - fast).abs() < 1e-9 && d[0].eigenvalue.im == 0.0);
+        // Two DOF, Rayleigh mass-proportional damping that overdamps the first mode
+        // (zeta_1 = 1.5) and leaves the second underdamped (zeta_2 = 1.5 omega_1 / omega_2).
+        let m = Matrix2::new(2.0, 0.3, 0.3, 1.0);
+        let k = Matrix2::new(300.0, -100.0, -100.0, 100.0);
+        let modes = undamped_modes(&m, &k).unwrap();
+        let w: Vec<f64> = modes.eigenvalues.iter().map(|l| l.sqrt()).collect();
+        let alpha = 3.0 * w[0];
+        let zeta2 = alpha / (2.0 * w[1]);
+        assert!(zeta2 < 1.0, "the second mode stays underdamped: {zeta2}");
+        let c = m * alpha;
+        let d = damped_modes(&m, &c, &k).unwrap();
+        assert_eq!(d.len(), 2, "{d:?}");
+        let two_pi = 2.0 * std::f64::consts::PI;
+        assert_eq!(d[0].damped_hz, 0.0);
+        assert!(
+            (d[0].natural_hz * two_pi - w[0]).abs() < 1e-9 * w[0],
+            "{d:?}"
+        );
+        assert!((d[0].ratio - 1.5).abs() < 1e-9, "{d:?}");
+        assert!(d[1].damped_hz > 0.0);
+        assert!(
+            (d[1].natural_hz * two_pi - w[1]).abs() < 1e-9 * w[1],
+            "{d:?}"
+        );
+        assert!((d[1].ratio - zeta2).abs() < 1e-9, "{d:?}");
+    }
+
     #[test]
     fn non_physical_mass_is_a_typed_error() {
         let m = Matrix2::new(1.0, 2.0, 2.0, 1.0);
