@@ -389,19 +389,107 @@ mod tests {
         assert!((0.0..1e-8).contains(&b), "{b}");
     }
 
+    /// Checks of a case's study that do not go through the study's own modal code: the
+    /// stability threshold is where the model's K0 (M0 is positive definite, C0 = 0) stops
+    /// being positive definite, and the target spring puts `(2 pi f)^2` on the generalized
+    /// eigenvalues of (K0, M0) with a shape whose head flexion `theta_H - theta_N` is the
+    /// largest of all modes (what "head bobbing" means).
+    fn check_independently<M, const N: usize, const C: usize, const K: usize>(
+        case: HelmetCase,
+        d: &HelmetDynamics,
+        a: &Assumptions,
+    ) where
+        M: CaseModel<N, C, K>,
+    {
+        use nalgebra::{DMatrix, SymmetricEigen};
+        let p = properties(case, a).unwrap();
+        let q0 = M::operating_point(&p);
+        let lin = |beta: f64| M::linearize(&M::parameters(&p, beta, a), &q0);
+        let dm = |m: &nalgebra::SMatrix<f64, N, N>| DMatrix::from_fn(N, N, |i, j| m[(i, j)]);
+        let smallest_k = |beta: f64| {
+            let k = dm(&lin(beta).k0);
+            assert!(
+                (&k - k.transpose()).norm() < 1e-9 * k.norm(),
+                "K0 is a Hessian"
+            );
+            SymmetricEigen::new(k).eigenvalues.min()
+        };
+        assert!(d.beta_min > 0.0, "{case:?}");
+        let (below, above) = (
+            smallest_k(d.beta_min * (1.0 - 1e-6)),
+            smallest_k(d.beta_min * (1.0 + 1e-6)),
+        );
+        assert!(
+            below < 0.0 && above > 0.0,
+            "{case:?}: K0's smallest eigenvalue {below} -> {above}"
+        );
+        assert!(d.at_target.beta > d.beta_min);
+        let l = lin(d.at_target.beta);
+        let w2 = (2.0 * std::f64::consts::PI * d.target_hz).powi(2);
+        let pencil = dm(&l.k0) - dm(&l.m0) * w2;
+        let svd = pencil.clone().svd(false, true);
+        let (imin, smin) = svd.singular_values.argmin();
+        let smax = svd.singular_values.max();
+        assert!(
+            smin < 1e-9 * smax,
+            "{case:?}: (2 pi f)^2 is an eigenvalue: {smin} of {smax}"
+        );
+        let v = svd.v_t.unwrap().row(imin).transpose();
+        // theta_H - theta_N by the coordinates' names, not the study's own weights.
+        let at = |name: &str| M::COORDINATES.iter().position(|c| *c == name).unwrap();
+        let mut w = [0.0; N];
+        w[at("theta_h")] = 1.0;
+        w[at("theta_n")] = -1.0;
+        let m0 = dm(&l.m0);
+        let score = |x: &nalgebra::DVector<f64>| {
+            (0..N).map(|j| w[j] * x[j]).sum::<f64>().abs()
+                / (x.transpose() * &m0 * x)[(0, 0)].sqrt()
+        };
+        let bobbing = score(&v);
+        let shapes = model::analysis::modal::undamped_modes(&l.m0, &l.k0)
+            .unwrap()
+            .shapes;
+        for c in 0..N {
+            let other = score(&shapes.column(c).clone_owned());
+            assert!(
+                other <= bobbing * (1.0 + 1e-6),
+                "{case:?}: mode {c} flexes more: {other} > {bobbing}"
+            );
+        }
+        assert!(bobbing > 0.0);
+    }
+
     #[test]
-    fn four_dof_study_runs_for_every_helmet() {
+    fn four_dof_study_threshold_and_target_mode_hold_independently() {
         let a = Assumptions::default();
         for c in HelmetCase::ALL {
             let d = match helmet_dynamics(c, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &a) {
                 Ok(d) => d,
                 Err(e) => panic!("{c:?}: {e}"),
             };
-            assert!(d.beta_min > 0.0);
-            assert!(d.at_target.beta > d.beta_min);
-            let (_, f) = d.at_target.bobbing.unwrap();
-            assert!((f - HEAD_BOBBING_FREQUENCY_HZ).abs() < 1e-6, "{c:?}: {f}");
-            assert!(!d.at_table7.is_empty());
+            check_independently::<model::models::HeadNeck4, 4, 3, 6>(c, &d, &a);
+            assert_eq!(
+                d.at_table7.len(),
+                TABLE7.iter().filter(|r| r.case == c).count()
+            );
+        }
+    }
+
+    #[test]
+    fn six_dof_study_threshold_and_target_mode_hold_independently() {
+        let a = Assumptions::default();
+        for c in HelmetCase::ALL {
+            let d = match helmet_dynamics(c, ModelKind::SixDof, HEAD_BOBBING_FREQUENCY_HZ, &a) {
+                Ok(d) => d,
+                Err(e) => panic!("{c:?}: {e}"),
+            };
+            assert_eq!(d.kind, ModelKind::SixDof);
+            assert!(d.at_target.frequencies_hz.len() == 6 && d.at_target.q0.len() == 6);
+            check_independently::<model::models::HeadNeck6, 6, 3, 6>(c, &d, &a);
+            assert_eq!(
+                d.at_table7.len(),
+                TABLE7.iter().filter(|r| r.case == c).count()
+            );
         }
     }
 }
