@@ -270,31 +270,64 @@ mod tests {
         assert!((t.force[0] - s).abs() < 1e-12);
     }
 
-    #[test]
-    fn response_is_c2_over_denom() {
-        // RESPN = ENUME / (DENOM OMGSIN) = C2 / DENOM: a single frequency reproduces it.
-        let inp = OneeqInputs {
+    /// Inputs that make ONEEQ's terms easy by hand: `MH = LH = 1`, `IYYP = 0` (so
+    /// `A22 = LMDA5 = 1`), two excitation frequencies (`FCOUNT = 2`: 12.5 and 25 Hz).
+    fn by_hand(theth0: f64, btheth: f64) -> OneeqTime {
+        time_domain(&OneeqInputs {
+            mh: 1.0,
+            lh: 1.0,
+            theth0,
+            iyyp: 0.0,
+            btheth,
             fcount: 2,
-            ..thesis_like()
-        };
-        let t = time_domain(&inp).unwrap();
-        let f = t.frequencies[0];
-        let w = f * 2.0 * ONEEQ_PI;
-        let ampz = 490.5 / (w * w);
-        let l5 = inp.mh * inp.lh;
-        let a22 = inp.mh * inp.lh * inp.lh + inp.iyyp;
-        let b22 = inp.btheth - 981.0 * l5 * inp.theth0.cos();
-        let t0 = 0.1;
-        let denom = a22 - b22 / (w * w) + ampz * l5 * inp.theth0.cos() * (w * t0).sin();
-        let c2 = ampz * l5 * inp.theth0.sin();
-        // With FCOUNT = 2 only J = 1 (12.5 Hz) and J = 2 (25 Hz) run; compare the sum.
-        let mut total = c2 / denom;
-        let f2 = t.frequencies[1];
-        let w2 = f2 * 2.0 * ONEEQ_PI;
-        let ampz2 = 490.5 / (w2 * w2);
-        let d2 = a22 - b22 / (w2 * w2) + ampz2 * l5 * inp.theth0.cos() * (w2 * t0).sin();
-        total += ampz2 * l5 * inp.theth0.sin() / d2;
-        assert!((t.response[0] - total).abs() < 1e-9 * total.abs());
+        })
+        .unwrap()
+    }
+
+    /// `AMPZ = 490.5 / OMG^2` at 12.5 Hz with the program's pi; 25 Hz has a quarter of it.
+    fn ampz1() -> f64 {
+        490.5 / (2.0 * 3.14159 * 12.5f64).powi(2)
+    }
+
+    #[test]
+    fn response_at_hand_computed_points() {
+        let a1 = ampz1();
+        // THETH0 = pi/2: C2 = AMPZ, no gravity term in B22 and no time-varying ZDENOM
+        // (cos THETH0 = 0). With BTHETH = 0, DENOM = A22 = 1: the response is
+        // AMPZ1 + AMPZ2 = 1.25 AMPZ1 at every sample.
+        let t = by_hand(std::f64::consts::FRAC_PI_2, 0.0);
+        assert_eq!(t.frequencies, [12.5, 25.0]);
+        for &r in &t.response {
+            assert!((r - 1.25 * a1).abs() < 1e-12, "{r} vs {}", 1.25 * a1);
+        }
+        // BTHETH = OMG1^2 / 2: DENOM1 = 1 - 1/2, DENOM2 = 1 - 1/8, so the response is
+        // 2 AMPZ1 + (8/7) AMPZ1 / 4 = (16/7) AMPZ1.
+        let w1 = 2.0 * 3.14159 * 12.5;
+        let t = by_hand(std::f64::consts::FRAC_PI_2, w1 * w1 / 2.0);
+        for &r in &t.response {
+            assert!((r - 16.0 / 7.0 * a1).abs() < 1e-12, "{r}");
+        }
+        // THETH0 = pi/3 and BTHETH = 981 cos(pi/3) = 490.5: B22 = 0, C2 = (sqrt 3 / 2) AMPZ,
+        // ZDENOM = AMPZ / 2 sin(OMG t). At t = 0.1, sin(OMG1 t) = sin(2.5 pi') = 1 and
+        // sin(OMG2 t) = sin(5 pi') = 0 (to 1e-5, pi' = 3.14159); at t = 0.12 both are 0.
+        let t = by_hand(std::f64::consts::FRAC_PI_3, 490.5);
+        let c = 3.0f64.sqrt() / 2.0;
+        let at_01 = c * (a1 / (1.0 + a1 / 2.0) + a1 / 4.0);
+        let at_012 = c * 1.25 * a1;
+        assert!(
+            (t.response[0] - at_01).abs() < 1e-6 * at_01,
+            "{}",
+            t.response[0]
+        );
+        assert!(
+            (t.response[1] - at_012).abs() < 1e-6 * at_012,
+            "{}",
+            t.response[1]
+        );
+        // Without an initial angle there is nothing to respond with: C2 = 0.
+        let t = by_hand(0.0, 490.5);
+        assert!(t.response.iter().all(|&r| r == 0.0));
+        assert!(t.max_response.iter().all(|&r| r == 0.0));
     }
 
     #[test]
@@ -302,7 +335,49 @@ mod tests {
         let (_, rows) = run(&thesis_like()).unwrap();
         assert_eq!(rows.len(), 51);
         assert!((rows[10].frequency - 5.0).abs() < 1e-12);
-        assert!(imaginary_peak(&rows).is_some());
+        // The imaginary peak is the largest |Im H| off DC, checked on rows made by hand.
+        let row = |frequency: f64, im: f64| OneeqRow {
+            frequency,
+            transfer: Complex::new(1.0, im),
+            amplitude: 0.0,
+            phase_deg: 0.0,
+            coherence: 1.0,
+        };
+        let made = [row(0.0, 9.0), row(0.5, 1.0), row(1.0, -3.0), row(1.5, 2.0)];
+        assert_eq!(imaginary_peak(&made), Some((1.0, -3.0)));
+        assert_eq!(imaginary_peak(&made[..1]), None, "DC alone has no peak");
+        // Where the program's response is singular, by hand: DENOM = D + Z sin(OMG t) with
+        // D = A22 - B22 / OMG^2 and Z = AMPZ LMDA5 cos THETH0. It cannot change sign where
+        // |D| > Z, and must where |D| < Z / 2 (the 100 samples reach |sin| > 1/2 of both
+        // signs at every frequency of the grid).
+        let (mut never, mut always) = (0, 0);
+        for inp in [
+            thesis_like(),
+            OneeqInputs {
+                lh: 0.0339,
+                iyyp: 0.0288,
+                btheth: 300.0,
+                ..thesis_like()
+            },
+        ] {
+            let t = time_domain(&inp).unwrap();
+            let a22 = inp.mh * inp.lh * inp.lh + inp.iyyp;
+            let b22 = inp.btheth - 981.0 * inp.mh * inp.lh * inp.theth0.cos();
+            for (f, &changes) in t.frequencies.iter().zip(&t.denominator_changes_sign) {
+                let w2 = (2.0 * 3.14159 * f).powi(2);
+                let d = a22 - b22 / w2;
+                let z = 490.5 / w2 * inp.mh * inp.lh * inp.theth0.cos();
+                if d.abs() > z {
+                    assert!(!changes, "{f} Hz: |D| = {} > Z = {z}", d.abs());
+                    never += 1;
+                } else if d.abs() < z / 2.0 {
+                    assert!(changes, "{f} Hz: |D| = {} < Z / 2 = {}", d.abs(), z / 2.0);
+                    always += 1;
+                }
+            }
+        }
+        // Both cases occur (the cm entry never changes sign, the m entry does below 12 Hz).
+        assert!(never > 20 && always > 5, "never {never}, always {always}");
         let bad = OneeqInputs {
             mh: f64::NAN,
             ..thesis_like()
