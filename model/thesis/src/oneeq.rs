@@ -240,6 +240,11 @@ pub fn imaginary_peak(rows: &[OneeqRow]) -> Option<(f64, f64)> {
 mod tests {
     use super::*;
 
+    /// The listing's `PI = 3.14159D0`, written out here rather than taken from
+    /// [`ONEEQ_PI`], so that the values below are by hand.
+    #[allow(clippy::approx_constant)]
+    const PI_LISTING: f64 = 3.14159;
+
     fn thesis_like() -> OneeqInputs {
         OneeqInputs {
             mh: 6.276,
@@ -286,7 +291,7 @@ mod tests {
 
     /// `AMPZ = 490.5 / OMG^2` at 12.5 Hz with the program's pi; 25 Hz has a quarter of it.
     fn ampz1() -> f64 {
-        490.5 / (2.0 * 3.14159 * 12.5f64).powi(2)
+        490.5 / (2.0 * PI_LISTING * 12.5f64).powi(2)
     }
 
     #[test]
@@ -302,7 +307,7 @@ mod tests {
         }
         // BTHETH = OMG1^2 / 2: DENOM1 = 1 - 1/2, DENOM2 = 1 - 1/8, so the response is
         // 2 AMPZ1 + (8/7) AMPZ1 / 4 = (16/7) AMPZ1.
-        let w1 = 2.0 * 3.14159 * 12.5;
+        let w1 = 2.0 * PI_LISTING * 12.5;
         let t = by_hand(std::f64::consts::FRAC_PI_2, w1 * w1 / 2.0);
         for &r in &t.response {
             assert!((r - 16.0 / 7.0 * a1).abs() < 1e-12, "{r}");
@@ -364,7 +369,7 @@ mod tests {
             let a22 = inp.mh * inp.lh * inp.lh + inp.iyyp;
             let b22 = inp.btheth - 981.0 * inp.mh * inp.lh * inp.theth0.cos();
             for (f, &changes) in t.frequencies.iter().zip(&t.denominator_changes_sign) {
-                let w2 = (2.0 * 3.14159 * f).powi(2);
+                let w2 = (2.0 * PI_LISTING * f).powi(2);
                 let d = a22 - b22 / w2;
                 let z = 490.5 / w2 * inp.mh * inp.lh * inp.theth0.cos();
                 if d.abs() > z {
