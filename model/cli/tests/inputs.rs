@@ -122,3 +122,47 @@ fn spectra_accepts_times_rounded_to_microseconds_and_names_bad_lines() {
         std::fs::remove_file(p).unwrap();
     }
 }
+
+#[test]
+fn a_record_outside_the_simulated_interval_is_refused() {
+    let late = record(
+        "late.csv",
+        "time_s,acceleration_m_s2\n100,1\n100.1,1\n100.2,0\n",
+    );
+    refused(
+        &[
+            "simulate",
+            "--case",
+            "center",
+            "--record",
+            late.to_str().unwrap(),
+            "--duration",
+            "1",
+        ],
+        "outside the simulated 0 to 1 s",
+    );
+    let mid = record("mid.csv", "time_s,acceleration_m_s2\n0.5,1\n0.6,1\n0.7,0\n");
+    let out = headneck(&[
+        "simulate",
+        "--case",
+        "center",
+        "--record",
+        mid.to_str().unwrap(),
+        "--duration",
+        "1",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("it starts at 0.5 s; zero acceleration before"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("it ends at 0.7 s"), "{stdout}");
+    for p in [late, mid] {
+        std::fs::remove_file(p).unwrap();
+    }
+}

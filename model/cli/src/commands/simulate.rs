@@ -120,6 +120,7 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
     } else if let Some(path) = &a.record {
         let record = Record::from_csv(&read(path, "acceleration record")?)
             .map_err(|e| CliError::context(path.display(), e))?;
+        check_overlap(path, &record, a.duration)?;
         Ok(Channel::Record(record))
     } else {
         Err(CliError::msg(
@@ -129,6 +130,23 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
 }
 
 /// What the run's excitation is, for the summary.
+/// A record that does not overlap the simulated interval `[0, duration]` would leave the base
+/// at rest for the whole run (the acceleration outside a record is zero): that is an error,
+/// not a quiet zero response.
+fn check_overlap(path: &std::path::Path, r: &Record, duration: f64) -> Result<(), CliError> {
+    let (Some(&start), Some(&end)) = (r.time().first(), r.time().last()) else {
+        return Ok(());
+    };
+    if start >= duration || end <= 0.0 {
+        return Err(CliError::msg(format!(
+            "{}: the record covers t = {start} to {end} s, outside the simulated 0 to {duration} s \
+             (--duration): the base would not move",
+            path.display()
+        )));
+    }
+    Ok(())
+}
+
 fn describe(a: &SimulateArgs, axis: Axis, channel: &Channel) -> String {
     let input = axis.name();
     if let Some(g) = a.sine {
@@ -139,20 +157,31 @@ fn describe(a: &SimulateArgs, axis: Axis, channel: &Channel) -> String {
             a.band_low, a.band_high
         )
     } else {
-        match record_end(channel) {
-            Some(end) if end < a.duration => format!(
-                "record in {input} (it ends at {end} s; zero acceleration from there to {} s)",
-                a.duration
-            ),
-            _ => format!("record in {input}"),
+        let mut notes = Vec::new();
+        if let Some((start, end)) = record_span(channel) {
+            if start > 0.0 {
+                notes.push(format!("it starts at {start} s; zero acceleration before"));
+            }
+            if end < a.duration {
+                notes.push(format!(
+                    "it ends at {end} s; zero acceleration from there to {} s",
+                    a.duration
+                ));
+            }
+        }
+        if notes.is_empty() {
+            format!("record in {input}")
+        } else {
+            format!("record in {input} ({})", notes.join("; "))
         }
     }
 }
 
-/// The last sample time of a recorded channel (after it the acceleration is zero).
-fn record_end(c: &Channel) -> Option<f64> {
+/// The first and last sample times of a recorded channel (outside them the acceleration is
+/// zero).
+fn record_span(c: &Channel) -> Option<(f64, f64)> {
     match c {
-        Channel::Record(r) => r.time().last().copied(),
+        Channel::Record(r) => Some((*r.time().first()?, *r.time().last()?)),
         _ => None,
     }
 }
