@@ -309,7 +309,8 @@ fn report_writes_every_file_with_content() {
     let mut svgs = 0;
     for entry in std::fs::read_dir(&d).unwrap() {
         let name = entry.unwrap().file_name().into_string().unwrap();
-        if name == "index.html" {
+        // The index itself, and the hidden marker that says the directory is a report.
+        if name == "index.html" || name == headneck::report::staging::MARKER {
             continue;
         }
         assert!(

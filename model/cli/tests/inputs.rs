@@ -166,3 +166,53 @@ fn a_record_outside_the_simulated_interval_is_refused() {
         std::fs::remove_file(p).unwrap();
     }
 }
+
+#[test]
+fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() {
+    // What modes and frf refuse (beta below the gravitational stiffness), simulate refuses too.
+    refused(
+        &[
+            "simulate", "--case", "center", "--sine", "0.5", "--beta", "100",
+        ],
+        "the static equilibrium a simulation would start from is unstable (raise --beta)",
+    );
+    // A huge sine: the run completes, and says it left the small-angle range.
+    let out = headneck(&[
+        "simulate",
+        "--case",
+        "center",
+        "--sine",
+        "1e3",
+        "--duration",
+        "0.5",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(
+        stdout.contains("warning: the motion leaves the small-angle range"),
+        "{stdout}"
+    );
+    // A gentle one does not warn about the range.
+    let out = headneck(&[
+        "simulate",
+        "--case",
+        "front",
+        "--sine",
+        "0.001",
+        "--frequency",
+        "2",
+        "--duration",
+        "0.5",
+    ]);
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    assert!(!stdout.contains("small-angle"), "{stdout}");
+}

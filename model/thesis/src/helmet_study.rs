@@ -52,6 +52,9 @@ pub enum StudyError {
     Analysis(AnalysisError),
     /// The operating point is unstable, so a base excitation has no steady response.
     NoSteadyResponse(AnalysisError),
+    /// The static equilibrium a time history would start from is unstable: any disturbance
+    /// grows, so the run would show the posture falling over, not a response to the base.
+    UnstableStart(AnalysisError),
     /// The static equilibrium could not be found.
     Statics(StaticsError),
     /// The nonlinear simulation failed.
@@ -78,6 +81,10 @@ impl fmt::Display for StudyError {
             }
             StudyError::Analysis(e) => write!(f, "{e}"),
             StudyError::NoSteadyResponse(e) => write!(f, "{e}: no steady frequency response"),
+            StudyError::UnstableStart(e) => write!(
+                f,
+                "{e}: the static equilibrium a simulation would start from is unstable"
+            ),
             StudyError::Statics(e) => write!(f, "{e}"),
             StudyError::Simulation(e) => write!(f, "{e}"),
             StudyError::Oneeq(e) => write!(f, "{e}"),
@@ -100,7 +107,9 @@ impl std::error::Error for StudyError {
     fn source(&self) -> Option<&(dyn std::error::Error + 'static)> {
         match self {
             StudyError::Properties(e) | StudyError::Case { source: e, .. } => Some(e),
-            StudyError::Analysis(e) | StudyError::NoSteadyResponse(e) => Some(e),
+            StudyError::Analysis(e)
+            | StudyError::NoSteadyResponse(e)
+            | StudyError::UnstableStart(e) => Some(e),
             StudyError::Statics(e) => Some(e),
             StudyError::Simulation(e) => Some(e),
             StudyError::Oneeq(e) => Some(e),

@@ -3,7 +3,7 @@
 use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationOptions};
 use model::analysis::spectra::band_limited_noise;
 use model::models::HeadNeck4;
-use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, TimeHistory};
+use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
 use thesis::units::{n_m_to_n_cm, STANDARD_GRAVITY};
 
 use super::{case_named, spring_of};
@@ -29,7 +29,10 @@ pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliErr
     let spinner = progress(quiet, None, "simulating");
     let run = time_history(inp, case, spring, &base, &options(a));
     spinner.finish_and_clear();
-    let h = run?;
+    let h = run.map_err(|e| match e {
+        StudyError::UnstableStart(_) => CliError::with_hint(e, "raise --beta"),
+        e => CliError::from(e),
+    })?;
     write_files(&table(&h), &a.out)?;
     let traj = &h.trajectory;
     Ok(format!(
@@ -42,7 +45,11 @@ pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliErr
         traj.stats.accepted_steps,
         traj.stats.rejected_steps,
         h.peak_deviation(HeadNeck4::Q_THETA_H)
-    ))
+    ) + &h
+        .warnings()
+        .iter()
+        .map(|w| format!("warning: {w}\n"))
+        .collect::<String>())
 }
 
 fn options(a: &SimulateArgs) -> SimulationOptions {

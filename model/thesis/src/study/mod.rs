@@ -31,4 +31,4 @@ pub use oneeq::{
 };
 pub use response::{case_response, peak, CaseResponse, Peak};
 pub use statics::{statics_rows, StaticsRow};
-pub use time::{time_history, TimeHistory};
+pub use time::{time_history, TimeHistory, SMALL_ANGLE_RAD};
