@@ -126,11 +126,45 @@ fn max_trig_arg(a: &Ast, x: &[f64]) -> f64 {
     }
 }
 
+/// Largest |value| of any subexpression, the exponentials inside `DivExp` and `SqrtExp`
+/// included (infinity where one is not finite). Samples are kept only where it is moderate,
+/// so that every legitimate evaluation is finite and rounding stays far inside the
+/// tolerances: the expressions have no division by a value that can be near zero (they
+/// divide by `exp`), so bounded magnitudes and bounded exponents are all it takes.
+fn max_magnitude(a: &Ast, x: &[f64]) -> f64 {
+    let own = |v: f64| {
+        if v.is_finite() {
+            v.abs()
+        } else {
+            f64::INFINITY
+        }
+    };
+    let inner = match a {
+        Ast::Sym(_) | Ast::Int(_) => 0.0,
+        Ast::Pow(b, _) | Ast::Sin(b) | Ast::Cos(b) => max_magnitude(b, x),
+        Ast::SqrtExp(b) => max_magnitude(b, x).max(own(eval_ast(b, x).exp())),
+        Ast::DivExp(b, c) => max_magnitude(b, x)
+            .max(max_magnitude(c, x))
+            .max(own(eval_ast(c, x).exp())),
+        Ast::Add(b, c) | Ast::Sub(b, c) | Ast::Mul(b, c) => {
+            max_magnitude(b, x).max(max_magnitude(c, x))
+        }
+    };
+    inner.max(own(eval_ast(a, x)))
+}
+
+/// Samples whose every subexpression stays below this magnitude (see [`max_magnitude`]).
+const MAX_MAGNITUDE: f64 = 1e6;
+
+/// Equal within `tol` (relative, with an absolute floor of `tol`) when both are finite;
+/// otherwise equal only if both are NaN or both the same infinity. The inputs are chosen so
+/// that the reference value is finite, so a NaN or an infinity on one side is a defect
+/// (a rule that divides by zero, or returns a non-finite constant), never a pass.
 fn close(a: f64, b: f64, tol: f64) -> bool {
-    if !a.is_finite() || !b.is_finite() {
-        return true; // overflowing samples carry no information
+    if a.is_finite() && b.is_finite() {
+        return (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()));
     }
-    (a - b).abs() <= tol * (1.0 + a.abs().max(b.abs()))
+    (a.is_nan() && b.is_nan()) || (a.is_infinite() && a == b)
 }
 
 proptest! {
@@ -142,6 +176,7 @@ proptest! {
         x in proptest::collection::vec(0.2f64..1.4, NSYM),
     ) {
         prop_assume!(max_trig_arg(&a, &x) < 100.0);
+        prop_assume!(max_magnitude(&a, &x) < MAX_MAGNITUDE);
         let (mut p, sids, ids) = setup();
         let e = build(&mut p, &a, &ids);
         let direct = eval_ast(&a, &x);
@@ -169,18 +204,21 @@ proptest! {
         k in 0..NSYM,
     ) {
         prop_assume!(max_trig_arg(&a, &x) < 100.0);
+        // Bounded at the stencil's points too, so the finite difference is finite.
+        let mut xp = x.clone();
+        xp[k] += 1e-6;
+        let mut xm = x.clone();
+        xm[k] -= 1e-6;
+        prop_assume!([&x, &xp, &xm].iter().all(|y| max_magnitude(&a, y) < MAX_MAGNITUDE));
         let (mut p, sids, ids) = setup();
         let e = build(&mut p, &a, &ids);
         let d = p.diff(e, sids[k]);
         let h = 1e-6;
-        let mut xp = x.clone();
-        xp[k] += h;
-        let mut xm = x.clone();
-        xm[k] -= h;
         let fd = (eval_ast(&a, &xp) - eval_ast(&a, &xm)) / (2.0 * h);
         let exact = p.eval(d, &env(&sids, &x)).unwrap();
         let scale = eval_ast(&a, &x).abs() + 1.0;
-        prop_assert!(!fd.is_finite() || (fd - exact).abs() <= 1e-4 * (scale + exact.abs()),
+        prop_assert!(fd.is_finite() && exact.is_finite()
+            && (fd - exact).abs() <= 1e-4 * (scale + exact.abs()),
             "d/d{k}: fd {fd} vs exact {exact}");
     }
 
@@ -191,6 +229,7 @@ proptest! {
         x in proptest::collection::vec(0.2f64..1.4, NSYM),
     ) {
         prop_assume!(max_trig_arg(&a, &x).max(max_trig_arg(&b, &x)) < 100.0);
+        prop_assume!(max_magnitude(&a, &x).max(max_magnitude(&b, &x)) < MAX_MAGNITUDE);
         let (mut p, sids, ids) = setup();
         let ea = build(&mut p, &a, &ids);
         let eb = build(&mut p, &b, &ids);
