@@ -87,7 +87,9 @@ fn mass_matrix_is_symmetric_and_positive_definite() {
         );
     }
     assert!(eq.other.iter().all(|&o| o == pool.zero()));
-    let _ = pool.check();
+    // Nothing recorded a sticky build error (an overflowed rational, a division by exact
+    // zero) while the model was derived and evaluated.
+    assert_eq!(pool.check(), Ok(()), "a build error was recorded");
 }
 
 #[test]
