@@ -18,6 +18,16 @@ pub enum ModelError {
     UnknownParameter(String),
     /// The mass matrix is singular or not positive definite at this state.
     SingularMassMatrix,
+    /// The mass matrix is positive definite but so ill-conditioned that the accelerations
+    /// would carry no reliable digits: its smallest Cholesky pivot relative to its largest
+    /// diagonal entry is below the threshold (see [`crate::runtime::MASS_PIVOT_RATIO_MIN`]).
+    /// A coordinate singularity, such as a spherical joint at zero tilt, gives this.
+    IllConditionedMass {
+        /// Smallest pivot / largest diagonal entry.
+        ratio: f64,
+        /// The smallest accepted ratio.
+        threshold: f64,
+    },
     /// A state or input contains NaN or infinity.
     NonFinite(&'static str),
     /// Anything else an analysis rejects, with its explanation.
@@ -36,6 +46,12 @@ impl fmt::Display for ModelError {
             ModelError::SingularMassMatrix => {
                 write!(f, "the mass matrix is singular or not positive definite")
             }
+            ModelError::IllConditionedMass { ratio, threshold } => write!(
+                f,
+                "the mass matrix is ill-conditioned: smallest Cholesky pivot / largest diagonal \
+                 entry = {ratio:e} < {threshold:e} (a coordinate singularity, such as a spherical \
+                 joint at zero tilt?)"
+            ),
             ModelError::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
             ModelError::Invalid(s) => f.write_str(s),
         }

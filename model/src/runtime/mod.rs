@@ -2,9 +2,11 @@
 //! parameter sets, energies, linearizations and output values, and the typed errors.
 
 mod error;
+mod solve;
 mod types;
 
 pub use error::ModelError;
+pub use solve::{solve_accelerations, MASS_PIVOT_RATIO_MIN};
 pub use types::{Base, Energy, Linearization, OutputLinearization, Outputs};
 
 use nalgebra::{SMatrix, SVector};
@@ -72,7 +74,9 @@ pub trait Model<const N: usize, const C: usize, const K: usize> {
         qd: &SVector<f64, N>,
         base: &Base<C>,
     ) -> (SMatrix<f64, N, N>, SVector<f64, N>);
-    /// Accelerations solving `M q'' = -r(q, q', 0, base)` (checked factorization).
+    /// Accelerations solving `M q'' = -r(q, q', 0, base)` by [`solve_accelerations`]: a mass
+    /// matrix that is singular, not positive definite or ill-conditioned (smallest Cholesky
+    /// pivot below [`MASS_PIVOT_RATIO_MIN`] times its largest diagonal entry) is an error.
     fn accelerations(
         p: &Self::Parameters,
         q: &SVector<f64, N>,

@@ -26,7 +26,6 @@ pub fn items(cx: &Context, codes: &Codes) -> TokenStream {
     let Context {
         parameters: pname,
         n,
-        nalgebra: nalg,
         vector: vecn,
         matrix: matn,
         vector_expr: vecn_x,
@@ -72,8 +71,9 @@ pub fn items(cx: &Context, codes: &Codes) -> TokenStream {
             (m, #vecn_x::from([#(#acc_rest),*]))
         }
 
-        /// Accelerations solving `M q'' = -r(q, q', 0, base)` by a Cholesky factorization;
-        /// a mass matrix that is not positive definite is an error, never NaN.
+        /// Accelerations solving `M q'' = -r(q, q', 0, base)` by a Cholesky factorization
+        /// (`model::runtime::solve_accelerations`): a mass matrix that is not positive
+        /// definite, or too ill-conditioned to give reliable digits, is an error, never NaN.
         pub fn accelerations(p: &#pname, q: &#vecn, qd: &#vecn, base: &#base_t)
             -> ::core::result::Result<#vecn, ::model::ModelError>
         {
@@ -81,15 +81,7 @@ pub fn items(cx: &Context, codes: &Codes) -> TokenStream {
                 return ::core::result::Result::Err(::model::ModelError::NonFinite("the state or the base motion"));
             }
             let (m, rest) = Self::mass_matrix_and_rest(p, q, qd, base);
-            let chol = match #nalg::Cholesky::new(m) {
-                ::core::option::Option::Some(c) => c,
-                ::core::option::Option::None => return ::core::result::Result::Err(::model::ModelError::SingularMassMatrix),
-            };
-            let a = chol.solve(&(-rest));
-            if !a.iter().all(|v| v.is_finite()) {
-                return ::core::result::Result::Err(::model::ModelError::NonFinite("the accelerations"));
-            }
-            ::core::result::Result::Ok(a)
+            ::model::runtime::solve_accelerations(m, rest)
         }
 
         /// Kinetic energy, potential energy and Rayleigh dissipation function.
