@@ -368,6 +368,14 @@ fn product(input: ParseStream, ctx: &mut Ctx) -> syn::Result<Value> {
         let span = input.span();
         let rhs = unary(input, ctx)?;
         let p = &mut *ctx.pool;
+        // Reported here, at the divisor, rather than as the pool's sticky error, which only
+        // surfaces after the derivation and can point at no better than the whole energy.
+        if divide && matches!(rhs, Value::Scalar(b) if b == p.zero()) {
+            return Err(syn::Error::new(
+                span,
+                "division by zero: the divisor is exactly 0",
+            ));
+        }
         acc = match (acc, rhs, divide) {
             (Value::Scalar(a), Value::Scalar(b), false) => Value::Scalar(p.mul(a, b)),
             (Value::Scalar(a), Value::Scalar(b), true) => Value::Scalar(p.div(a, b)),

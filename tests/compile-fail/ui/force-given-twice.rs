@@ -1,0 +1,12 @@
+use model::lagrangian;
+
+lagrangian! {
+    pub Pushed {
+        coordinates { u }
+        parameters { m, f }
+        kinetic = m / 2 * dt(u)^2;
+        forces { u: f, u: 2 * f }
+    }
+}
+
+fn main() {}

@@ -1,0 +1,10 @@
+use model::lagrangian;
+
+lagrangian! {
+    pub Nothing {
+        parameters { m }
+        kinetic = m;
+    }
+}
+
+fn main() {}

@@ -1,0 +1,12 @@
+use model::lagrangian;
+
+lagrangian! {
+    pub Spring {
+        coordinates { u }
+        parameters { m }
+        parameters { k }
+        kinetic = m / 2 * dt(u)^2;
+    }
+}
+
+fn main() {}
