@@ -11,6 +11,17 @@ fn headneck(args: &[&str]) -> std::process::Output {
         .unwrap()
 }
 
+/// Runs a command that must succeed and returns its standard output.
+fn succeeds(args: &[&str]) -> String {
+    let out = headneck(args);
+    assert!(
+        out.status.success(),
+        "{args:?}: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    String::from_utf8_lossy(&out.stdout).into_owned()
+}
+
 fn refused(args: &[&str], message: &str) {
     let out = headneck(args);
     let stderr = String::from_utf8_lossy(&out.stderr);
@@ -28,7 +39,7 @@ fn damping_outside_the_underdamped_range_is_refused_by_frf_as_by_modes() {
             );
         }
     }
-    let out = headneck(&[
+    succeeds(&[
         "frf",
         "--case",
         "center",
@@ -37,11 +48,6 @@ fn damping_outside_the_underdamped_range_is_refused_by_frf_as_by_modes() {
         "--points",
         "3",
     ]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
 }
 
 #[test]
@@ -59,12 +65,7 @@ fn csv_and_json_into_one_file_is_refused() {
     }
     assert!(!std::path::Path::new(f).exists(), "nothing is written");
     let json = dir.join("out.json");
-    let out = headneck(&["cases", "--csv", f, "--json", json.to_str().unwrap()]);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    succeeds(&["cases", "--csv", f, "--json", json.to_str().unwrap()]);
     std::fs::remove_dir_all(&dir).unwrap();
 }
 
@@ -84,13 +85,7 @@ fn spectra_accepts_times_rounded_to_microseconds_and_names_bad_lines() {
         text.push_str(&format!("{t:.6},{x},{}\n", 2.0 * x));
     }
     let p = record("rounded.csv", &text);
-    let out = headneck(&["spectra", "--input", p.to_str().unwrap()]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
+    let stdout = succeeds(&["spectra", "--input", p.to_str().unwrap()]);
     assert!(stdout.contains("fs = 1024.000 Hz"), "{stdout}");
     // Every row: |H1| = 2 and coherence 1 (y = 2x exactly).
     let rows: Vec<Vec<f64>> = stdout
@@ -142,7 +137,7 @@ fn a_record_outside_the_simulated_interval_is_refused() {
         "outside the simulated 0 to 1 s",
     );
     let mid = record("mid.csv", "time_s,acceleration_m_s2\n0.5,1\n0.6,1\n0.7,0\n");
-    let out = headneck(&[
+    let stdout = succeeds(&[
         "simulate",
         "--case",
         "center",
@@ -151,12 +146,6 @@ fn a_record_outside_the_simulated_interval_is_refused() {
         "--duration",
         "1",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert!(
         stdout.contains("it starts at 0.5 s; zero acceleration before"),
         "{stdout}"
@@ -177,7 +166,7 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
         "the static equilibrium a simulation would start from is unstable (raise --beta)",
     );
     // A huge sine: the run completes, and says it left the small-angle range.
-    let out = headneck(&[
+    let stdout = succeeds(&[
         "simulate",
         "--case",
         "center",
@@ -186,18 +175,12 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
         "--duration",
         "0.5",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert!(
         stdout.contains("warning: the motion leaves the small-angle range"),
         "{stdout}"
     );
     // A gentle one does not warn about the range.
-    let out = headneck(&[
+    let stdout = succeeds(&[
         "simulate",
         "--case",
         "front",
@@ -208,11 +191,5 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
         "--duration",
         "0.5",
     ]);
-    let stdout = String::from_utf8_lossy(&out.stdout);
-    assert!(
-        out.status.success(),
-        "{}",
-        String::from_utf8_lossy(&out.stderr)
-    );
     assert!(!stdout.contains("small-angle"), "{stdout}");
 }
