@@ -193,3 +193,39 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
     ]);
     assert!(!stdout.contains("small-angle"), "{stdout}");
 }
+
+#[test]
+fn messages_name_the_flags_the_user_typed() {
+    refused(
+        &[
+            "simulate",
+            "--case",
+            "center",
+            "--sine",
+            "0.1",
+            "--duration",
+            "-1",
+        ],
+        "invalid --duration -1 s",
+    );
+    refused(
+        &[
+            "simulate",
+            "--case",
+            "center",
+            "--sine",
+            "0.1",
+            "--duration",
+            "1e9",
+        ],
+        "(--duration / --step)",
+    );
+    let fixture = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../thesis/tests/fixtures/headneck4_center_theta_h_frf.csv"
+    );
+    refused(
+        &["fit", "--data", fixture, "--band-low", "1000"],
+        "--band-low 1000 Hz leaves 0 of the data's 97 points (the data end at 25 Hz)",
+    );
+}

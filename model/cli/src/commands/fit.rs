@@ -1,7 +1,7 @@
 //! `headneck fit`: the 1-DOF model's spring and damping fitted to a measured frequency
 //! response.
 
-use model::analysis::fit::{band_weights, read_frf_csv};
+use model::analysis::fit::{band_weights, read_frf_csv, MIN_POINTS};
 use model::models::ThetaH1;
 use thesis::fit::{fit_theta_h1_with, ThetaH1FitOptions};
 use thesis::study::Inputs;
@@ -23,7 +23,21 @@ pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
         ..ThetaH1FitOptions::default()
     };
     if let Some(lo) = a.band_low {
-        opts.fit.weights = Some(band_weights(&data, lo, f64::INFINITY));
+        let weights = band_weights(&data, lo, f64::INFINITY);
+        let inside = weights.iter().filter(|w| **w > 0.0).count();
+        if inside < MIN_POINTS {
+            let top = data
+                .frequency_hz
+                .iter()
+                .copied()
+                .fold(f64::NEG_INFINITY, f64::max);
+            return Err(CliError::msg(format!(
+                "--band-low {lo} Hz leaves {inside} of the data's {} points (the data end at \
+                 {top} Hz); the fit needs at least {MIN_POINTS}",
+                data.len()
+            )));
+        }
+        opts.fit.weights = Some(weights);
     }
     let r = fit_theta_h1_with(
         &p,

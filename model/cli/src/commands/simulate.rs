@@ -1,6 +1,6 @@
 //! `headneck simulate`: the nonlinear 4-DOF model under prescribed base motion.
 
-use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationOptions};
+use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationError, SimulationOptions};
 use model::analysis::spectra::band_limited_noise;
 use model::models::HeadNeck4;
 use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
@@ -95,7 +95,7 @@ pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError
     let axis = ModelKind::FourDof.axis_named(&a.input)?;
     let ch = <HeadNeck4 as CaseModel<4, 3, 6>>::channel(axis)
         .ok_or_else(|| CliError::msg(format!("HeadNeck4 has no channel along {}", axis.name())))?;
-    options(a).validate().map_err(CliError::from_source)?;
+    options(a).validate().map_err(flag_error)?;
     let given = [a.sine.is_some(), a.random.is_some(), a.record.is_some()]
         .iter()
         .filter(|b| **b)
@@ -110,6 +110,29 @@ pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError
     let mut channels = [Channel::Zero, Channel::Zero, Channel::Zero];
     channels[ch] = channel;
     Ok((BaseMotion { channels }, what))
+}
+
+/// A simulation option's error in the words of the flags the user typed (`--duration`,
+/// `--step`) rather than the library's option names.
+fn flag_error(e: SimulationError) -> CliError {
+    match e {
+        SimulationError::InvalidOption {
+            name,
+            value,
+            reason,
+        } => {
+            let flag = match name {
+                "t_end" => "--duration",
+                "output_step" => "--step",
+                other => other,
+            };
+            let reason = reason
+                .replace("t_end", "--duration")
+                .replace("output_step", "--step");
+            CliError::msg(format!("invalid {flag} {value} s: {reason}"))
+        }
+        e => CliError::from_source(e),
+    }
 }
 
 /// The one excitation given: sine, random or record.
