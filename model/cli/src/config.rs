@@ -102,9 +102,40 @@ impl std::error::Error for ConfigError {
     }
 }
 
+/// The largest distance, cm, a location of the file may give: larger than any head, neck or
+/// helmet, so a value beyond it is a unit slip or a typo, not an anthropometric variant.
+const MAX_DISTANCE_CM: f64 = 100.0;
+
+/// The largest gravity, m/s², the file may give: about 100 g, beyond any centrifuge or crash
+/// pulse the model could describe (it is a small-vibration model).
+const MAX_GRAVITY_M_S2: f64 = 1000.0;
+
+/// A number as a person reads it: plain in the usual range, in scientific notation when it
+/// would print with more than a handful of digits (`1e308`, not 309 digits).
+fn readable(v: f64) -> String {
+    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
+        format!("{v:e}")
+    } else {
+        format!("{v}")
+    }
+}
+
 fn check_finite(what: &str, values: &[f64]) -> Result<(), String> {
     match values.iter().find(|v| !v.is_finite()) {
         Some(v) => Err(format!("{what} must be finite, found {v}")),
+        None => Ok(()),
+    }
+}
+
+/// A location in cm: finite, and no coordinate beyond [`MAX_DISTANCE_CM`].
+fn check_location(what: &str, values: &[f64]) -> Result<(), String> {
+    check_finite(what, values)?;
+    match values.iter().find(|v| v.abs() > MAX_DISTANCE_CM) {
+        Some(v) => Err(format!(
+            "{what} has a coordinate of {} cm, beyond {MAX_DISTANCE_CM} cm (larger than any \
+             head, neck or helmet: a unit slip?)",
+            readable(*v)
+        )),
         None => Ok(()),
     }
 }
@@ -119,7 +150,7 @@ fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), Str
         s.mass_kg = m;
     }
     if let Some(l) = f.location_cm {
-        check_finite(&format!("aviator.{name}.location_cm"), &l)?;
+        check_location(&format!("aviator.{name}.location_cm"), &l)?;
         s.location_cm = l;
     }
     if let Some(i) = f.inertia_kg_cm2 {
@@ -144,12 +175,20 @@ fn apply(file: ParameterFile) -> Result<Inputs, String> {
     if let Some(av) = &file.aviator {
         apply_aviator(&mut inp.aviator, av)?;
     }
+    let mut seen: Vec<(HelmetCase, &str)> = Vec::new();
     for (name, h) in file.helmets.iter().flatten() {
         let case = HelmetCase::from_name(name).ok_or_else(|| {
             format!(
                 "unknown helmet `{name}` in [helmets]: expected center, high, front, side or heavy"
             )
         })?;
+        if let Some((_, first)) = seen.iter().find(|(c, _)| *c == case) {
+            return Err(format!(
+                "[helmets.{first}] and [helmets.{name}] both name the {} helmet: give one of them",
+                case.name()
+            ));
+        }
+        seen.push((case, name));
         apply_helmet(inp.helmet_mut(case), h, name)?;
     }
     Ok(inp)
@@ -158,7 +197,7 @@ fn apply(file: ParameterFile) -> Result<Inputs, String> {
 /// `[assumptions]`: the ear-canal point, the neck inertia switch, the springs and gravity.
 fn apply_assumptions(s: &mut Assumptions, a: &AssumptionsFile) -> Result<(), String> {
     if let Some(v) = a.ear_canal_cm {
-        check_finite("assumptions.ear_canal_cm", &v)?;
+        check_location("assumptions.ear_canal_cm", &v)?;
         s.ear_canal_cm = v;
     }
     if let Some(v) = a.neck_inertia {
@@ -176,6 +215,13 @@ fn apply_assumptions(s: &mut Assumptions, a: &AssumptionsFile) -> Result<(), Str
                     "assumptions.{name} must be finite and >= 0, found {v}"
                 ));
             }
+            if name == "gravity" && v > MAX_GRAVITY_M_S2 {
+                return Err(format!(
+                    "assumptions.gravity = {} m/s^2 is beyond {MAX_GRAVITY_M_S2} m/s^2 (about \
+                     100 g): not a posture this small-vibration model describes",
+                    readable(v)
+                ));
+            }
             *dst = v;
         }
     }
@@ -191,7 +237,7 @@ fn apply_aviator(av: &mut Aviator, f: &AviatorFile) -> Result<(), String> {
         apply_segment(&mut av.head, h, "head")?;
     }
     if let Some(p) = f.pivot_cm {
-        check_finite("aviator.pivot_cm", &p)?;
+        check_location("aviator.pivot_cm", &p)?;
         av.pivot_cm = p;
     }
     Ok(())
@@ -208,7 +254,7 @@ fn apply_helmet(slot: &mut Helmet, h: &HelmetFile, name: &str) -> Result<(), Str
         slot.mass_kg = m;
     }
     if let Some(c) = h.cg_cm {
-        check_finite(&format!("helmets.{name}.cg_cm"), &c)?;
+        check_location(&format!("helmets.{name}.cg_cm"), &c)?;
         slot.cg_cm = c;
     }
     if let Some(i) = h.inertia_kg_cm2 {
@@ -221,6 +267,48 @@ fn apply_helmet(slot: &mut Helmet, h: &HelmetFile, name: &str) -> Result<(), Str
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn aliases_of_one_helmet_and_implausible_sizes_are_refused() {
+        let e = parse("[helmets.top]\nmass_kg = 2.0\n[helmets.high]\nmass_kg = 3.0\n")
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("both name the high helmet"), "{e}");
+        let e = parse("[assumptions]\ngravity = 1e308\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("gravity = 1e308 m/s^2 is beyond 1000 m/s^2"),
+            "{e}"
+        );
+        assert!(
+            parse("[assumptions]\ngravity = 98.1\n").is_ok(),
+            "10 g is accepted"
+        );
+        for (file, field) in [
+            (
+                "[assumptions]\near_canal_cm = [1e200, 0, 0]\n",
+                "assumptions.ear_canal_cm",
+            ),
+            ("[aviator]\npivot_cm = [0, 0, 250]\n", "aviator.pivot_cm"),
+            (
+                "[aviator.head]\nlocation_cm = [0, -101, 0]\n",
+                "aviator.head.location_cm",
+            ),
+            (
+                "[helmets.side]\ncg_cm = [0, 0, 1000]\n",
+                "helmets.side.cg_cm",
+            ),
+        ] {
+            let e = parse(file).unwrap_err().to_string();
+            assert!(
+                e.contains(field) && e.contains("beyond 100 cm"),
+                "{file}: {e}"
+            );
+        }
+        assert_eq!(readable(1e308), "1e308");
+        assert_eq!(readable(12.5), "12.5");
+    }
 
     #[test]
     fn overrides_apply_and_mistakes_are_named() {
