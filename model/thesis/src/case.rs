@@ -6,7 +6,7 @@ use nalgebra::{Matrix3, SVector, Vector3};
 
 use crate::combine::{PropertyError, RigidBody};
 use crate::data::{Aviator, HelmetCase, AVIATOR_50TH};
-use crate::units::{cm_to_m, kg_cm2_to_kg_m2, STANDARD_GRAVITY};
+use crate::units::{cm_to_m, kg_cm2_to_kg_m2, m_to_cm, STANDARD_GRAVITY};
 use model::models::{
     HeadNeck4ExactParameters, HeadNeck4Parameters, HeadNeck6Parameters, ThetaH1Parameters,
 };
@@ -143,6 +143,17 @@ pub fn properties_with(
         return Err(PropertyError::NonFinite(
             "the neck rod (the pivot P coincides with the C7-T1 origin O)",
         ));
+    }
+    for (segment, above) in [
+        ("head/helmet CG", head_helmet.cg.z - pivot.z),
+        ("head pivot P (the top of the neck)", pivot.z),
+    ] {
+        if above <= 0.0 {
+            return Err(PropertyError::Hanging {
+                segment,
+                drop_cm: m_to_cm(-above),
+            });
+        }
     }
     RigidBody::from_principal(
         av.neck.mass_kg,
@@ -333,6 +344,31 @@ mod tests {
         let mut av = AVIATOR_50TH;
         av.neck.mass_kg = -1.0;
         assert!(properties_with(&av, &h, &a).is_err());
+    }
+
+    #[test]
+    fn a_hanging_head_or_neck_is_a_typed_error() {
+        use crate::data::AVIATOR_50TH;
+        let a = Assumptions::default();
+        let h = HelmetCase::Center.helmet();
+        // The head's CG 30 cm lower: the combined CG falls below the head pivot.
+        let mut av = AVIATOR_50TH;
+        av.head.location_cm[2] -= 30.0;
+        let e = properties_with(&av, &h, &a).unwrap_err();
+        assert!(
+            matches!(e, PropertyError::Hanging { segment: "head/helmet CG", drop_cm } if drop_cm > 0.0),
+            "{e}"
+        );
+        assert!(e.to_string().contains("below its pivot"), "{e}");
+        // The head pivot below C7-T1.
+        let mut av = AVIATOR_50TH;
+        av.pivot_cm[2] = -av.pivot_cm[2];
+        let e = properties_with(&av, &h, &a).unwrap_err();
+        assert!(e.to_string().contains("head pivot P"), "{e}");
+        // Every thesis case stands upright.
+        for c in HelmetCase::ALL {
+            assert!(properties(c, &a).is_ok(), "{c:?}");
+        }
     }
 
     #[test]

@@ -23,6 +23,15 @@ pub enum PropertyError {
         /// Principal moments, kg·m².
         principal: [f64; 3],
     },
+    /// A segment hangs from its pivot: the model is of an upright head on an upright neck
+    /// (inverted pendulums held by springs), so a CG at or below its pivot is outside it - in
+    /// practice a sign or unit slip in a location.
+    Hanging {
+        /// Which point: the head/helmet CG or the head pivot.
+        segment: &'static str,
+        /// How far it is below its pivot, cm (>= 0).
+        drop_cm: f64,
+    },
 }
 
 impl fmt::Display for PropertyError {
@@ -31,6 +40,11 @@ impl fmt::Display for PropertyError {
             PropertyError::Mass(m) => write!(f, "mass must be positive and finite, got {m} kg"),
             PropertyError::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
             PropertyError::NotSymmetric => write!(f, "the inertia tensor is not symmetric"),
+            PropertyError::Hanging { segment, drop_cm } => write!(
+                f,
+                "the {segment} is {drop_cm:.2} cm below its pivot: the model describes an upright \
+                 head on an upright neck (check the signs and units of the locations)"
+            ),
             PropertyError::NotPositive { smallest } => write!(
                 f,
                 "the inertia tensor is not positive semi-definite (principal moment {smallest} kg m^2)"
