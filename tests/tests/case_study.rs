@@ -3,19 +3,24 @@
 //! differs (`HEADNECK_BLESS=1 cargo test -p headneck-tests --test case_study` rewrites it).
 //!
 //! Every number comes from `thesis` (its `study` layer, the statics comparison and the helmet
-//! study); the functions below only format them, one per section of the document.
+//! study); the functions below only format them, one per section of the document. The prose of
+//! the findings is formatted from the same results, and each of its qualitative words ("every",
+//! "never", "near 1", ...) is asserted on them ([`claim`]), so a change in the library that
+//! makes a sentence false fails this test instead of leaving the sentence behind. No table or
+//! sentence prints a non-finite number ([`num`] refuses one).
 
 use model::analysis::frf::linear_grid;
 use thesis::case::Assumptions;
-use thesis::data::HelmetCase;
+use thesis::data::{HelmetCase, TABLE7};
 use thesis::helmet_study::{helmet_dynamics, HelmetDynamics, ModalPoint};
-use thesis::oneeq::{format_table, Entry};
+use thesis::oneeq::{format_table, Entry, OneeqRow};
 use thesis::statics::{ear_canal_sensitivity, reading_error, table7, Reading, Table7Comparison};
 use thesis::study::{
-    case_response, first_table7_row, oneeq_run, oneeq_runs, Axis, HeadSpring, Inputs, ModelKind,
-    OneeqRun, HEAD_BOBBING_FREQUENCY_HZ, RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO,
+    case_response, first_table7_row, oneeq_consistent_runs, oneeq_run, oneeq_runs, Axis,
+    CaseResponse, HeadSpring, Inputs, ModelKind, OneeqRun, HEAD_BOBBING_FREQUENCY_HZ,
+    RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO, UNFORCED_RELATIVE_POWER,
 };
-use thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_m_to_n_cm};
+use thesis::units::{kg_m2_to_kg_cm2, m_to_cm, n_cm_to_n_m, n_m_to_n_cm};
 
 /// Frequencies of the document's response table: 0.05 Hz steps over the response band.
 const GRID_POINTS: usize = 491;
@@ -35,59 +40,122 @@ fn entry_labels(e: Entry) -> (&'static str, &'static str) {
     }
 }
 
-const STATICS_FINDING: &str = "\n**Finding.** Table 7's static values do not reproduce under any \
-    of these readings. The stated condition beta theta_H0 = m_H L_H g sin theta_H0 gives about \
-    m_H g L_H (200-250 N cm/rad for every helmet, because sin(theta)/theta ~ 1 for the small \
-    angles the geometry gives); the printed 33-74 N cm/rad would need L_H of 0.5-1.2 cm. The \
-    ordering is not reproduced either (printed: top > front > heavy > side > center). The 4-DOF \
-    condition on the relative angle theta_H0 - theta_N0 is negative for most cases: zero-neutral \
-    springs cannot hold the geometric posture.\n\nSensitivity to the ear-canal assumption \
-    (stated condition, N cm/rad):\n\n";
+/// The value the thesis gives for the spring above which its runs showed "continuous negative
+/// deflections" (Section IV, page text: "spring values above 210 N-cm/rad showed continuous
+/// negative deflections"), N·cm/rad.
+const THESIS_CONTINUOUS_NEGATIVE_N_CM: f64 = 210.0;
 
-const DYNAMICS_FINDING: &str = "\n**Finding.** In consistent units every Table 7 spring constant \
-    (150-168 N cm/rad = 1.50-1.68 N m/rad) is below the gravitational stiffness m_H g L_H cos \
-    theta_H0 of the head (about 2.1-2.4 N m/rad): the upright posture is unstable in every case, \
-    in both models. A 5 Hz head-bobbing mode needs about 20-25 times Table 7's values.\n\n";
+/// How far the head's vertical transmissibility may stray from 1 over the response band for
+/// the document to say it "stays near 1".
+const NEAR_ONE: f64 = 0.1;
 
-const RESPONSE_FINDING: &str = "\n**Finding.** Under base z excitation the head's theta_H \
-    response peaks at the low neck mode (about 1 Hz with the assumed beta_thetaN = 20 N m/rad), \
-    not at the 5 Hz head-bobbing mode: z couples into theta_H only through sin theta_H0, which \
-    the geometry makes small (1-12 degrees), while the neck leans 10.3 degrees. The head's \
-    vertical transmissibility stays near 1 (the head rides on the base). The thesis's 5 Hz \
-    z-axis peak is therefore not what this model, with these data, predicts for theta_H (see \
-    the ONEEQ section for what the thesis's program did produce).\n\n";
+/// How close (Hz) a theta_H peak must be to a natural frequency for the document to say it is
+/// "at" that mode, and how far from the head-bobbing frequency it must be to be "not at" it.
+const AT_MODE_HZ: f64 = 0.25;
 
-const ONEEQ_FINDING: &str = "\n**Finding.** ONEEQ's response `RESPN = C2 / DENOM` has no \
-    resonance of its own at Table 7's spring constants: `B22 = BTHETH - 981 MH LH cos THETH0` \
-    is negative, so `A22 - B22/OMG^2` never vanishes. Entered as prompted (cm, kg cm^2) the mix \
-    of N cm with kg cm^2/s^2 makes B22 about -2e4 and the response is small and featureless: no \
-    5 Hz peak. Entered in metres (LH in m, IYYP in kg m^2, BTHETH in N cm/rad, for which `981 MH \
-    LH` is in N cm), B22 changes sign near 210 N cm/rad - the value above which the thesis \
-    reports 'continuous negative deflections' - and for Table 7's values the time-varying term \
-    `ZDENOM` drives DENOM through zero at every excitation frequency up to 4.5-6.5 Hz, where the \
-    response is singular, and at none above. That edge, near 5 Hz for every case, is the most \
-    likely origin of the thesis's 'single resonant peak near 5 Hz': an artifact of a division \
-    by a vanishing parametric denominator, not a natural frequency of the model (in consistent \
-    SI units the same formula places the edge about ten times higher). With a single \
-    100-sample record the FTFREQ-style coherence is identically 1, so the printed COHER carried \
-    no information either.\n";
+/// The low modes of the neck: natural frequencies below this, Hz.
+const LOW_MODE_HZ: f64 = 2.0;
+
+/// A printed ONEEQ row "jumps" when its amplitude exceeds this many times the largest of its
+/// neighbours'.
+const JUMP_FACTOR: f64 = 10.0;
+
+/// Fails the generator when a sentence of the document is false of the computed data.
+#[track_caller]
+fn claim(holds: bool, sentence: &str) {
+    assert!(
+        holds,
+        "CASE_STUDY.md would claim what the data contradict: {sentence}"
+    );
+}
+
+/// `v` with `decimals` decimals; a non-finite value fails the generator.
+#[track_caller]
+fn num(v: f64, decimals: usize) -> String {
+    assert!(v.is_finite(), "a non-finite number ({v}) would be printed");
+    format!("{v:.decimals$}")
+}
+
+/// `v` in scientific notation with `decimals` decimals; a non-finite value fails.
+#[track_caller]
+fn sci(v: f64, decimals: usize) -> String {
+    assert!(v.is_finite(), "a non-finite number ({v}) would be printed");
+    format!("{v:.decimals$e}")
+}
+
+/// The smallest and largest of `values` (at least one, every one finite).
+#[track_caller]
+fn min_max(values: impl IntoIterator<Item = f64>) -> (f64, f64) {
+    let v: Vec<f64> = values.into_iter().collect();
+    assert!(!v.is_empty(), "a range of no values");
+    assert!(
+        v.iter().all(|x| x.is_finite()),
+        "a range of non-finite values: {v:?}"
+    );
+    v.iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), x| {
+            (lo.min(*x), hi.max(*x))
+        })
+}
+
+/// The computed min-max of `values`, rounded as printed: `a-b`, `a to b` when `a` is
+/// negative, or one number when both round alike.
+#[track_caller]
+fn range(values: impl IntoIterator<Item = f64>, decimals: usize) -> String {
+    let (lo, hi) = min_max(values);
+    let (a, b) = (num(lo, decimals), num(hi, decimals));
+    if a == b {
+        a
+    } else if lo < 0.0 {
+        format!("{a} to {b}")
+    } else {
+        format!("{a}-{b}")
+    }
+}
+
+/// [`range`] in scientific notation (always `a to b`).
+#[track_caller]
+fn sci_range(values: impl IntoIterator<Item = f64>, decimals: usize) -> String {
+    let (lo, hi) = min_max(values);
+    format!("{} to {}", sci(lo, decimals), sci(hi, decimals))
+}
+
+/// "all 6 rows", "none of the 6 rows" or "3 of the 6 rows".
+fn count_phrase(n: usize, total: usize, noun: &str) -> String {
+    match n {
+        0 => format!("none of the {total} {noun}"),
+        n if n == total => format!("all {total} {noun}"),
+        n => format!("{n} of the {total} {noun}"),
+    }
+}
+
+/// The labels of `models` joined: "1-DOF, 4-DOF and 6-DOF".
+fn and_list(items: &[String]) -> String {
+    match items {
+        [] => String::new(),
+        [one] => one.clone(),
+        [init @ .., last] => format!("{} and {last}", init.join(", ")),
+    }
+}
 
 fn render() -> String {
     let inputs = Inputs::default();
+    let dynamics = all_dynamics(&inputs.assumptions);
+    let responses = responses(&inputs);
     [
         header(),
         assumptions(&inputs.assumptions),
         combined(&inputs),
         statics(&inputs.assumptions),
-        ModelKind::ALL
+        dynamics
             .iter()
-            .map(|m| dynamics(*m, &inputs.assumptions))
+            .map(|(m, d)| dynamics_table(*m, d))
             .collect(),
-        DYNAMICS_FINDING.to_string(),
-        response(&inputs),
-        RESPONSE_FINDING.to_string(),
+        dynamics_finding(&inputs, &dynamics),
+        response(&responses),
+        response_finding(&inputs, &responses, &dynamics),
         oneeq(&inputs),
-        ONEEQ_FINDING.to_string(),
+        oneeq_finding(&inputs),
     ]
     .concat()
 }
@@ -129,17 +197,17 @@ fn combined(inputs: &Inputs) -> String {
         let p = inputs.case_properties(c).unwrap();
         let cg = p.head_helmet.cg * 100.0;
         s.push_str(&format!(
-            "| {} | {:.2} | {:.2}, {:.2}, {:.2} | {:.3} | {:.2} | {:.1} | {:.1} | {:.1} |\n",
+            "| {} | {} | {}, {}, {} | {} | {} | {} | {} | {} |\n",
             c.name(),
-            p.head_helmet.mass,
-            cg.x,
-            cg.y,
-            cg.z,
-            m_to_cm(p.len_h),
-            p.theta_h0.to_degrees(),
-            p.phi_h0.to_degrees(),
-            kg_m2_to_kg_cm2(p.head_helmet.inertia_cg[(1, 1)]),
-            kg_m2_to_kg_cm2(p.inertia_at_pivot[(1, 1)])
+            num(p.head_helmet.mass, 2),
+            num(cg.x, 2),
+            num(cg.y, 2),
+            num(cg.z, 2),
+            num(m_to_cm(p.len_h), 3),
+            num(p.theta_h0.to_degrees(), 2),
+            num(p.phi_h0.to_degrees(), 1),
+            num(kg_m2_to_kg_cm2(p.head_helmet.inertia_cg[(1, 1)]), 1),
+            num(kg_m2_to_kg_cm2(p.inertia_at_pivot[(1, 1)]), 1)
         ));
     }
     s
@@ -157,25 +225,127 @@ fn statics(a: &Assumptions) -> String {
     }
     s.push_str("\nRMS of ln(computed / printed) over the six rows, per reading:\n\n");
     for k in Reading::ALL {
-        let e = reading_error(&rows, k);
-        s.push_str(&format!("- {}: {e:.3}\n", k.describe()));
+        s.push_str(&format!("- {}: {}\n", k.describe(), rms_text(&rows, k)));
     }
-    s.push_str(STATICS_FINDING);
+    s.push_str(&statics_finding(&rows));
     s.push_str(&sensitivity(a));
     s
 }
 
-fn table7_row(r: &Table7Comparison) -> String {
-    let v = |k: Reading| r.computed.iter().find(|x| x.0 == k).map(|x| x.1).unwrap();
+/// A reading's computed value in a row.
+fn reading(r: &Table7Comparison, k: Reading) -> f64 {
+    r.computed.iter().find(|x| x.0 == k).map(|x| x.1).unwrap()
+}
+
+/// The RMS of a reading, or why it has none: `reading_error` is infinite exactly where a
+/// computed value is not positive (its logarithm is undefined), and the text says which.
+fn rms_text(rows: &[Table7Comparison], k: Reading) -> String {
+    let e = reading_error(rows, k);
+    let bad: Vec<String> = rows
+        .iter()
+        .filter(|r| reading(r, k) <= 0.0)
+        .map(|r| format!("{} ({})", r.case.name(), r.treatment))
+        .collect();
+    claim(
+        e.is_finite() == bad.is_empty(),
+        "an RMS is undefined exactly where a computed value is not positive",
+    );
+    if bad.is_empty() {
+        return num(e, 3);
+    }
     format!(
-        "| {} ({}) | {:.1} | {:.1} | {:.1} | {:.1} | {:.3} |\n",
+        "n/a (ln undefined: the computed value is not positive for {})",
+        and_list(&bad)
+    )
+}
+
+fn table7_row(r: &Table7Comparison) -> String {
+    let v = |k: Reading| num(reading(r, k), 1);
+    format!(
+        "| {} ({}) | {} | {} | {} | {} | {} |\n",
         r.case.name(),
         r.treatment,
-        r.printed_static,
+        num(r.printed_static, 1),
         v(Reading::Stated),
         v(Reading::TorqueOnly),
         v(Reading::FourDof),
-        r.len_h_needed_cm
+        num(r.len_h_needed_cm, 3)
+    )
+}
+
+/// The helmets in decreasing order of `value` (each once): "high > front > ...".
+fn ordering(rows: &[Table7Comparison], value: impl Fn(&Table7Comparison) -> f64) -> String {
+    let mut v: Vec<(f64, &str)> = Vec::new();
+    for r in rows {
+        if !v.iter().any(|(_, n)| *n == r.case.name()) {
+            v.push((value(r), r.case.name()));
+        }
+    }
+    v.sort_by(|a, b| b.0.total_cmp(&a.0));
+    v.iter().map(|(_, n)| *n).collect::<Vec<_>>().join(" > ")
+}
+
+fn statics_finding(rows: &[Table7Comparison]) -> String {
+    let misfit = 2f64.ln();
+    claim(
+        Reading::ALL
+            .iter()
+            .all(|k| reading_error(rows, *k) > misfit),
+        "no reading reproduces Table 7 (every RMS above ln 2, or undefined)",
+    );
+    let stated = rows.iter().map(|r| reading(r, Reading::Stated));
+    let sinc = rows.iter().map(|r| {
+        let t = r.theta_h0_deg.to_radians();
+        t.sin() / t
+    });
+    let (sinc_min, _) = min_max(sinc);
+    claim(sinc_min > 0.99, "sin(theta)/theta ~ 1 for every helmet");
+    let (printed, computed) = (
+        ordering(rows, |r| r.printed_static),
+        ordering(rows, |r| reading(r, Reading::Stated)),
+    );
+    claim(printed != computed, "the ordering is not reproduced");
+    format!(
+        "\n**Finding.** Table 7's static values do not reproduce under any of these readings \
+         (every RMS is above ln 2 = {}, or undefined). The stated condition beta theta_H0 = m_H \
+         L_H g sin theta_H0 gives m_H g L_H sin(theta_H0)/theta_H0, {} N cm/rad, within {}% of \
+         m_H g L_H for every helmet (sin(theta)/theta >= {} for the angles the geometry gives); \
+         the printed {} N cm/rad would need L_H of {} cm. The ordering is not reproduced \
+         either (printed: {printed}; stated condition: {computed}). {}\n\nSensitivity to the \
+         ear-canal assumption (stated condition, N cm/rad):\n\n",
+        num(misfit, 2),
+        range(stated, 0),
+        num((1.0 - sinc_min) * 100.0, 1),
+        num(sinc_min, 3),
+        range(rows.iter().map(|r| r.printed_static), 0),
+        range(rows.iter().map(|r| r.len_h_needed_cm), 1),
+        four_dof_sentence(rows)
+    )
+}
+
+/// The 4-DOF reading: how many rows it makes negative, and what it gives elsewhere.
+fn four_dof_sentence(rows: &[Table7Comparison]) -> String {
+    let v = |r: &Table7Comparison| reading(r, Reading::FourDof);
+    let negative: Vec<String> = rows
+        .iter()
+        .filter(|r| v(r) < 0.0)
+        .map(|r| format!("{} ({})", r.case.name(), r.treatment))
+        .collect();
+    let positive: Vec<f64> = rows.iter().map(v).filter(|x| *x > 0.0).collect();
+    claim(
+        !negative.is_empty(),
+        "the 4-DOF condition is negative for some rows",
+    );
+    let rest = if positive.is_empty() {
+        String::new()
+    } else {
+        format!(" For the others it gives {} N cm/rad.", range(positive, 0))
+    };
+    format!(
+        "The 4-DOF condition on the relative angle theta_H0 - theta_N0 is negative for {}: {}. \
+         For those, zero-neutral springs cannot hold the geometric posture.{rest}",
+        count_phrase(negative.len(), rows.len(), "rows"),
+        and_list(&negative)
     )
 }
 
@@ -188,16 +358,42 @@ fn sensitivity(a: &Assumptions) -> String {
     s.push_str(&"---:|".repeat(HelmetCase::ALL.len()));
     s.push('\n');
     for ((dx, dz), row) in ear_canal_sensitivity(a, &EAR_CANAL_SHIFTS_CM).unwrap() {
-        s.push_str(&format!("| ({dx:+.0}, {dz:+.0}) |"));
+        s.push_str(&format!("| ({}, {}) |", signed(dx), signed(dz)));
         for (_, b) in row {
-            s.push_str(&format!(" {b:.1} |"));
+            s.push_str(&format!(" {} |", num(b, 1)));
         }
         s.push('\n');
     }
     s
 }
 
-fn dynamics(model: ModelKind, a: &Assumptions) -> String {
+/// `+2`, `-2`, `+0`.
+fn signed(v: f64) -> String {
+    let t = num(v, 0);
+    if v < 0.0 {
+        t
+    } else {
+        format!("+{t}")
+    }
+}
+
+/// Every model's study of every case, in [`ModelKind::ALL`]'s order.
+type Dynamics = Vec<(ModelKind, Vec<HelmetDynamics>)>;
+
+fn all_dynamics(a: &Assumptions) -> Dynamics {
+    ModelKind::ALL
+        .iter()
+        .map(|m| {
+            let d = HelmetCase::ALL
+                .iter()
+                .map(|c| helmet_dynamics(*c, *m, HEAD_BOBBING_FREQUENCY_HZ, a).unwrap())
+                .collect();
+            (*m, d)
+        })
+        .collect()
+}
+
+fn dynamics_table(model: ModelKind, cases: &[HelmetDynamics]) -> String {
     let mut s = format!(
         "\n## Dynamics, {} model (SI, Jacobian linearization, geometric operating point with \
          preloaded springs)\n\n| helmet | Table 7 beta N cm/rad | stable there? | stability \
@@ -205,9 +401,8 @@ fn dynamics(model: ModelKind, a: &Assumptions) -> String {
          Hz |\n|---|---:|---|---:|---:|---|\n",
         model.title()
     );
-    for c in HelmetCase::ALL {
-        let d = helmet_dynamics(c, model, HEAD_BOBBING_FREQUENCY_HZ, a).unwrap();
-        s.push_str(&dynamics_row(&d));
+    for d in cases {
+        s.push_str(&dynamics_row(d));
     }
     s
 }
@@ -219,64 +414,301 @@ fn dynamics_row(d: &HelmetDynamics) -> String {
         Some(u) => format!("no ({})", u.dominant),
     };
     format!(
-        "| {} | {} | {} | {:.1} | {:.1} | {} |\n",
+        "| {} | {} | {} | {} | {} | {} |\n",
         d.case.name(),
         join(
             d.at_table7
                 .iter()
-                .map(|m| format!("{:.1}", n_m_to_n_cm(m.beta)))
+                .map(|m| num(n_m_to_n_cm(m.beta), 1))
                 .collect()
         ),
         join(d.at_table7.iter().map(stable).collect()),
-        n_m_to_n_cm(d.beta_min),
-        n_m_to_n_cm(d.at_target.beta),
+        num(n_m_to_n_cm(d.beta_min), 1),
+        num(n_m_to_n_cm(d.at_target.beta), 1),
         join(
             d.at_target
                 .frequencies_hz
                 .iter()
-                .map(|f| format!("{f:.2}"))
+                .map(|f| num(*f, 2))
                 .collect()
         )
     )
 }
 
-fn response(inputs: &Inputs) -> String {
-    let mut s = format!(
-        "## Frequency response with {:.0}% modal damping (4-DOF, beta for 5 Hz, z excitation)\n\n\
-         | helmet | peak of abs(theta_H / z'') Hz | its value rad/(m/s^2) | peak of abs(Im) Hz | \
-         head z transmissibility peak | at Hz |\n|---|---:|---:|---:|---:|---:|\n",
-        THESIS_MODAL_DAMPING_RATIO * 100.0
+/// `m_H g L_H cos theta_H0` of a case, N·m/rad.
+fn gravitational_stiffness(inputs: &Inputs, c: HelmetCase) -> f64 {
+    let p = inputs.case_properties(c).unwrap();
+    p.head_helmet.mass * inputs.assumptions.gravity * p.len_h * p.theta_h0.cos()
+}
+
+fn dynamics_finding(inputs: &Inputs, dynamics: &Dynamics) -> String {
+    let gravity: Vec<(HelmetCase, f64)> = HelmetCase::ALL
+        .iter()
+        .map(|c| (*c, gravitational_stiffness(inputs, *c)))
+        .collect();
+    let table7_beta = |c: HelmetCase| TABLE7.iter().filter(move |r| r.case == c);
+    claim(
+        gravity
+            .iter()
+            .all(|(c, g)| table7_beta(*c).all(|r| n_cm_to_n_m(r.dynamic_n_cm) < *g)),
+        "every Table 7 spring constant is below the gravitational stiffness of its case",
     );
+    let one_dof = &dynamics
+        .iter()
+        .find(|(m, _)| *m == ModelKind::OneDof)
+        .unwrap()
+        .1;
+    claim(
+        one_dof
+            .iter()
+            .zip(&gravity)
+            .all(|(d, (_, g))| (d.beta_min - g).abs() < 1e-6 * g),
+        "m_H g L_H cos theta_H0 is the 1-DOF stability threshold",
+    );
+    for (m, cases) in dynamics {
+        let unstable = cases
+            .iter()
+            .all(|d| d.at_table7.iter().all(|p| !p.is_stable()));
+        claim(
+            unstable,
+            &format!("unstable in every case in the {} model", m.label()),
+        );
+    }
+    let dyn_n_cm = TABLE7.iter().map(|r| r.dynamic_n_cm);
+    format!(
+        "\n**Finding.** In consistent units every Table 7 spring constant ({} N cm/rad = {} N \
+         m/rad) is below the gravitational stiffness m_H g L_H cos theta_H0 of the head ({} N \
+         m/rad, the 1-DOF model's stability threshold): the upright posture is unstable at \
+         every Table 7 value in every case, in each of the {} models ({}). A 5 Hz \
+         head-bobbing mode needs {}.\n\n",
+        range(dyn_n_cm.clone(), 1),
+        range(dyn_n_cm.map(n_cm_to_n_m), 2),
+        range(gravity.iter().map(|g| g.1), 2),
+        dynamics.len(),
+        and_list(
+            &dynamics
+                .iter()
+                .map(|(m, d)| threshold_phrase(*m, d))
+                .collect::<Vec<_>>()
+        ),
+        and_list(
+            &dynamics
+                .iter()
+                .map(|(m, d)| target_phrase(*m, d))
+                .collect::<Vec<_>>()
+        )
+    )
+}
+
+/// "1-DOF: threshold 209-249 N cm/rad".
+fn threshold_phrase(m: ModelKind, cases: &[HelmetDynamics]) -> String {
+    let t = cases.iter().map(|d| n_m_to_n_cm(d.beta_min));
+    format!(
+        "{}: stability threshold {} N cm/rad",
+        m.label(),
+        range(t, 0)
+    )
+}
+
+/// "3565-3833 N cm/rad in the 1-DOF model (22-25 times Table 7's values)".
+fn target_phrase(m: ModelKind, cases: &[HelmetDynamics]) -> String {
+    let beta = cases.iter().map(|d| n_m_to_n_cm(d.at_target.beta));
+    let factors = cases.iter().flat_map(|d| {
+        let target = d.at_target.beta;
+        d.at_table7.iter().map(move |p| target / p.beta)
+    });
+    format!(
+        "{} N cm/rad in the {} model ({} times Table 7's values)",
+        range(beta, 0),
+        m.label(),
+        range(factors, 0)
+    )
+}
+
+/// The document's frequency responses: 4-DOF, beta for 5 Hz, z excitation, every case.
+fn responses(inputs: &Inputs) -> Vec<CaseResponse> {
     let grid = linear_grid(RESPONSE_BAND_HZ.0, RESPONSE_BAND_HZ.1, GRID_POINTS);
     let spring = HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ);
-    for c in HelmetCase::ALL {
-        let ratio = THESIS_MODAL_DAMPING_RATIO;
-        let r =
-            case_response(inputs, c, ModelKind::FourDof, spring, ratio, Axis::Z, &grid).unwrap();
+    let ratio = THESIS_MODAL_DAMPING_RATIO;
+    HelmetCase::ALL
+        .iter()
+        .map(|c| {
+            case_response(
+                inputs,
+                *c,
+                ModelKind::FourDof,
+                spring,
+                ratio,
+                Axis::Z,
+                &grid,
+            )
+            .unwrap()
+        })
+        .collect()
+}
+
+fn response(responses: &[CaseResponse]) -> String {
+    let mut s = format!(
+        "## Frequency response with {}% modal damping (4-DOF, beta for 5 Hz, z excitation)\n\n\
+         | helmet | peak of abs(theta_H / z'') Hz | its value rad/(m/s^2) | peak of abs(Im) Hz | \
+         head z transmissibility peak | at Hz |\n|---|---:|---:|---:|---:|---:|\n",
+        num(THESIS_MODAL_DAMPING_RATIO * 100.0, 0)
+    );
+    for r in responses {
         let mag = r.head_flexion_peak().unwrap();
         let imag = r.head_flexion_imaginary_peak().unwrap();
         let tr = r.transmissibility_peak().unwrap();
         s.push_str(&format!(
-            "| {} | {:.2} | {:.4} | {:.2} | {:.3} | {:.2} |\n",
-            c.name(),
-            mag.frequency_hz,
-            mag.value,
-            imag.frequency_hz,
-            tr.value,
-            tr.frequency_hz
+            "| {} | {} | {} | {} | {} | {} |\n",
+            r.case.name(),
+            num(mag.frequency_hz, 2),
+            num(mag.value, 4),
+            num(imag.frequency_hz, 2),
+            num(tr.value, 3),
+            num(tr.frequency_hz, 2)
         ));
     }
     s
 }
 
+/// The 4-DOF natural frequencies (Hz) of a case at the response's spring.
+fn four_dof_modes(dynamics: &Dynamics, c: HelmetCase) -> &[f64] {
+    let cases = &dynamics
+        .iter()
+        .find(|(m, _)| *m == ModelKind::FourDof)
+        .unwrap()
+        .1;
+    &cases
+        .iter()
+        .find(|d| d.case == c)
+        .unwrap()
+        .at_target
+        .frequencies_hz
+}
+
+/// The distance (Hz) from each theta_H peak to the nearest natural frequency, claiming that
+/// it is one of the low modes and not the head-bobbing mode.
+fn peak_distances(responses: &[CaseResponse], dynamics: &Dynamics) -> Vec<f64> {
+    responses
+        .iter()
+        .map(|r| {
+            let f = r.head_flexion_peak().unwrap().frequency_hz;
+            let modes = four_dof_modes(dynamics, r.case);
+            let near = modes
+                .iter()
+                .copied()
+                .min_by(|a, b| (a - f).abs().total_cmp(&(b - f).abs()));
+            let near = near.unwrap();
+            claim(
+                near < LOW_MODE_HZ && (near - f).abs() < AT_MODE_HZ,
+                &format!("the {} theta_H peak is at a low neck mode", r.case.name()),
+            );
+            claim(
+                (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > 1.0,
+                "the theta_H peak is not at the head-bobbing mode",
+            );
+            (near - f).abs()
+        })
+        .collect()
+}
+
+fn response_finding(inputs: &Inputs, responses: &[CaseResponse], dynamics: &Dynamics) -> String {
+    let distances = peak_distances(responses, dynamics);
+    let low = responses.iter().flat_map(|r| {
+        let modes = four_dof_modes(dynamics, r.case);
+        modes
+            .iter()
+            .copied()
+            .filter(|f| *f < LOW_MODE_HZ)
+            .collect::<Vec<_>>()
+    });
+    let magnitudes = responses
+        .iter()
+        .flat_map(|r| r.head_transmissibility.iter().map(|t| t.norm()));
+    let (lo, hi) = min_max(magnitudes.clone());
+    claim(
+        (1.0 - lo).max(hi - 1.0) < NEAR_ONE,
+        "the head's vertical transmissibility stays near 1",
+    );
+    format!(
+        "\n**Finding.** Under base z excitation the head's theta_H response peaks at {} Hz, at \
+         the low modes of the neck (the 4-DOF modes below {} Hz are at {} Hz with the assumed \
+         beta_thetaN = {} N m/rad; every peak is within {} Hz of one), not at the 5 Hz \
+         head-bobbing mode: z couples into theta_H only through sin theta_H0. {} The head's \
+         vertical transmissibility stays near 1 ({} over the band in every case): the head \
+         rides on the base. The thesis's 5 Hz z-axis peak is therefore not what this model, \
+         with these data, predicts for theta_H (see the ONEEQ section for what the thesis's \
+         program did produce).\n\n",
+        range(
+            responses
+                .iter()
+                .map(|r| r.head_flexion_peak().unwrap().frequency_hz),
+            2
+        ),
+        num(LOW_MODE_HZ, 0),
+        range(low, 2),
+        num(inputs.assumptions.beta_theta_n, 0),
+        num(min_max(distances).1, 2),
+        angles_sentence(inputs),
+        range(magnitudes, 2)
+    )
+}
+
+/// The head's and the neck's angles, and which cases have the CG behind the pivot.
+fn angles_sentence(inputs: &Inputs) -> String {
+    let props: Vec<_> = HelmetCase::ALL
+        .iter()
+        .map(|c| inputs.case_properties(*c).unwrap())
+        .collect();
+    let theta = props.iter().map(|p| p.theta_h0.to_degrees());
+    let sin = props.iter().map(|p| p.theta_h0.sin().abs());
+    let (neck_lo, neck_hi) = min_max(props.iter().map(|p| p.theta_n0.to_degrees()));
+    claim(
+        neck_hi - neck_lo < 1e-9,
+        "the neck leans the same angle in every case",
+    );
+    let behind: Vec<String> = props
+        .iter()
+        .filter(|p| p.theta_h0 < 0.0)
+        .map(|p| {
+            let dx = p.head_helmet.cg.x - p.pivot.x;
+            claim(dx < 0.0, "theta_H0 < 0 puts the CG behind the pivot");
+            format!(
+                "the {} helmet's CG {} cm behind it",
+                p.case.name(),
+                num(-m_to_cm(dx), 2)
+            )
+        })
+        .collect();
+    let behind = match behind.len() {
+        0 => "Every case has its combined CG ahead of the pivot.".to_string(),
+        n => format!(
+            "{} of the {} cases {} its combined CG behind the pivot P (theta_H0 < 0): {}.",
+            n,
+            props.len(),
+            if n == 1 { "has" } else { "have" },
+            and_list(&behind)
+        ),
+    };
+    format!(
+        "The geometry gives theta_H0 = {} degrees (|sin theta_H0| at most {}), while the neck \
+         leans {} degrees in every case. {behind}",
+        range(theta, 2),
+        num(min_max(sin).1, 2),
+        num(neck_hi, 1)
+    )
+}
+
 fn oneeq(inputs: &Inputs) -> String {
     let mut s = String::from(
         "## ONEEQ.FOR reproduced (its own unit mix)\n\n| Table 7 row | beta N cm/rad | entry | \
-         A22 - B22/omega^2 root Hz | DENOM changes sign for f in Hz | largest Im H at Hz |\n\
-         |---|---:|---|---:|---|---:|\n",
+         A22 - B22/omega^2 root Hz | DENOM changes sign for f in Hz | largest Im H on a forced \
+         bin at Hz |\n|---|---:|---|---:|---|---:|\n",
     );
-    for run in oneeq_runs(inputs, &ENTRIES).unwrap() {
-        s.push_str(&oneeq_row(&run));
+    let runs = oneeq_runs(inputs, &ENTRIES).unwrap();
+    for run in &runs {
+        s.push_str(&oneeq_row(run));
+        claim_no_unmarked_jump(run);
     }
     let center = first_table7_row(HelmetCase::Center).unwrap();
     let mass = inputs.helmet(HelmetCase::Center).mass_kg;
@@ -287,29 +719,253 @@ fn oneeq(inputs: &Inputs) -> String {
             "\nONEEQ's output table, center {mass} kg helmet, BTHETH = {}, entered {entered}:\n\n\
              ```text\n{}```\n",
             center.dynamic_n_cm,
-            format_table(&run.rows)
+            marked_table(&run)
         ));
+    }
+    s.push_str(&format!(
+        "\n`<- unforced` marks a bin at which the forcing QUAD has no power (below {} of its \
+         largest): DC (the mean is removed), 0.5 Hz (the sweep starts at 1 Hz and the 2 s record \
+         holds whole cycles of every excitation frequency) and 25 Hz, the Nyquist frequency of \
+         the 0.02 s steps, at which the 25 Hz forcing sin(OMG TIME) is sampled at its zeros. \
+         There the printed QUAD2/QUAD is a quotient of round-off, not a response.\n",
+        sci(UNFORCED_RELATIVE_POWER, 0)
+    ));
+    s
+}
+
+/// ONEEQ's printed table with every unforced row marked; a non-finite value fails.
+fn marked_table(run: &OneeqRun) -> String {
+    let finite = |r: &OneeqRow| {
+        [
+            r.frequency,
+            r.transfer.re,
+            r.transfer.im,
+            r.amplitude,
+            r.phase_deg,
+            r.coherence,
+        ]
+        .iter()
+        .all(|v| v.is_finite())
+    };
+    assert!(
+        run.rows.iter().all(finite),
+        "a non-finite number in ONEEQ's table"
+    );
+    let unforced = run.unforced_rows().unwrap();
+    let table = format_table(&run.rows);
+    let mut lines = table.lines();
+    let mut s = format!("{}\n", lines.next().unwrap());
+    for (line, u) in lines.zip(&unforced) {
+        let mark = if *u { "  <- unforced" } else { "" };
+        s.push_str(&format!("{line}{mark}\n"));
     }
     s
 }
 
+/// Every printed row whose amplitude jumps above its neighbours' is an unforced one.
+fn claim_no_unmarked_jump(run: &OneeqRun) {
+    let unforced = run.unforced_rows().unwrap();
+    let amp: Vec<f64> = run.rows.iter().map(|r| r.amplitude).collect();
+    for k in 0..amp.len() {
+        let neighbours = [k.checked_sub(1), Some(k + 1)];
+        let (_, largest) = min_max(
+            neighbours
+                .iter()
+                .flatten()
+                .filter_map(|i| amp.get(*i).copied()),
+        );
+        if amp[k] > JUMP_FACTOR * largest {
+            claim(
+                unforced[k],
+                &format!(
+                    "the jump of ONEEQ's {} ({}) row at {} Hz is marked",
+                    run.row.case.name(),
+                    run.row.treatment,
+                    run.rows[k].frequency
+                ),
+            );
+        }
+    }
+}
+
 fn oneeq_row(run: &OneeqRun) -> String {
     let (entry, _) = entry_labels(run.entry);
-    let band = run
-        .sign_change_band()
-        .map_or("never".into(), |(a, b)| format!("{a:.1}-{b:.1}"));
+    let band = run.sign_change_band().map_or("never".into(), |(a, b)| {
+        format!("{}-{}", num(a, 1), num(b, 1))
+    });
     let root = run
         .formula_resonance_hz()
-        .map_or("none (B22 < 0)".to_string(), |f| format!("{f:.2}"));
+        .map_or("none (B22 < 0)".to_string(), |f| num(f, 2));
     let peak = run
-        .imaginary_peak()
-        .map_or("-".to_string(), |(f, _)| format!("{f:.1}"));
+        .forced_imaginary_peak()
+        .unwrap()
+        .map_or("-".to_string(), |(f, _)| num(f, 1));
     let row = &run.row;
     format!(
-        "| {} ({}) | {:.1} | {entry} | {root} | {band} | {peak} |\n",
+        "| {} ({}) | {} | {entry} | {root} | {band} | {peak} |\n",
         row.case.name(),
         row.treatment,
-        row.dynamic_n_cm
+        num(row.dynamic_n_cm, 1)
+    )
+}
+
+/// The runs of one entry.
+fn runs_of(runs: &[OneeqRun], e: Entry) -> Vec<&OneeqRun> {
+    runs.iter().filter(|r| r.entry == e).collect()
+}
+
+fn oneeq_finding(inputs: &Inputs) -> String {
+    let runs = oneeq_runs(inputs, &ENTRIES).unwrap();
+    claim(
+        runs.iter()
+            .all(|r| r.b22() < 0.0 && r.formula_resonance_hz().is_none()),
+        "B22 is negative in every run, so A22 - B22/OMG^2 never vanishes",
+    );
+    format!(
+        "\n**Finding.** ONEEQ's response `RESPN = C2 / DENOM` has no resonance of its own at \
+         Table 7's spring constants: `B22 = BTHETH - 981 MH LH cos THETH0` is negative in \
+         {}, so `A22 - B22/OMG^2` never vanishes. {} {} {} {}\n",
+        count_phrase(runs.len(), runs.len(), "runs (every row, both entries)"),
+        prompted_sentence(&runs_of(&runs, Entry::AsPrompted)),
+        metres_sentence(inputs, &runs_of(&runs, Entry::Metres)),
+        consistent_sentence(inputs, &runs_of(&runs, Entry::Metres)),
+        coherence_sentence(&runs)
+    )
+}
+
+/// The runs entered as prompted: B22, how small the response is, where its Im peaks.
+fn prompted_sentence(runs: &[&OneeqRun]) -> String {
+    claim(
+        runs.iter().all(|r| r.sign_change_band().is_none()),
+        "as prompted, DENOM never changes sign",
+    );
+    let peaks: Vec<f64> = runs
+        .iter()
+        .map(|r| r.forced_imaginary_peak().unwrap().unwrap().0)
+        .collect();
+    claim(
+        peaks
+            .iter()
+            .all(|f| (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > 1.0),
+        "as prompted there is no 5 Hz peak",
+    );
+    let forced_amplitudes = runs.iter().flat_map(|r| {
+        let u = r.unforced_rows().unwrap();
+        r.rows
+            .iter()
+            .zip(u)
+            .filter(|(_, u)| !u)
+            .map(|(x, _)| x.amplitude)
+            .collect::<Vec<_>>()
+    });
+    format!(
+        "Entered as prompted (cm, kg cm^2) the mix of N cm with kg cm^2/s^2 makes B22 {} and \
+         DENOM never changes sign: the response is small (amplitudes at most {} on the forced \
+         bins) with its largest |Im H| at {} Hz, no 5 Hz peak.",
+        sci_range(runs.iter().map(|r| r.b22()), 1),
+        sci(min_max(forced_amplitudes).1, 1),
+        range(peaks, 1)
+    )
+}
+
+/// The runs entered in metres: where B22 changes sign and the band where DENOM does.
+fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
+    let first = runs[0].time.frequencies[0];
+    let (tops, edges) = metres_bands(runs, first);
+    let zero = |c: HelmetCase| n_m_to_n_cm(gravitational_stiffness(inputs, c));
+    let zeros = HelmetCase::ALL.iter().map(|c| zero(*c));
+    let center = zero(HelmetCase::Center);
+    claim(
+        (center - THESIS_CONTINUOUS_NEGATIVE_N_CM).abs() < 5.0,
+        "B22 changes sign near the thesis's 210 N cm/rad (center helmet)",
+    );
+    let (_, off) = min_max(tops.iter().map(|t| (t - HEAD_BOBBING_FREQUENCY_HZ).abs()));
+    claim(off <= 1.5, "the edge is near 5 Hz for every case");
+    format!(
+        "Entered in metres (LH in m, IYYP in kg m^2, BTHETH in N cm/rad, for which `981 MH LH` \
+         is in N cm), B22 changes sign at 981 MH LH cos THETH0 = {} N cm/rad ({} for the center \
+         helmet, next to the {} N cm/rad above which the thesis reports 'continuous negative \
+         deflections'), and for Table 7's values the time-varying term `ZDENOM` drives DENOM \
+         through zero at every excitation frequency from {} Hz up to {} Hz, where the response \
+         is singular, and at none above (in closed form |A22 - B22/OMG^2| < |ZDENOM|'s \
+         amplitude up to {} Hz). That edge lies within {} Hz of 5 Hz for every case: a \
+         candidate origin of the thesis's 'single resonant peak near 5 Hz', an artifact of a \
+         division by a vanishing parametric denominator, not a natural frequency of the model.",
+        range(zeros, 0),
+        num(center, 0),
+        num(THESIS_CONTINUOUS_NEGATIVE_N_CM, 0),
+        num(first, 1),
+        range(tops.iter().copied(), 1),
+        range(edges, 2),
+        num(off, 1)
+    )
+}
+
+/// The top of each metres run's sign-change band (claimed to start at the sweep's first
+/// frequency and be contiguous) and its closed-form edge (claimed to bound it).
+fn metres_bands(runs: &[&OneeqRun], first: f64) -> (Vec<f64>, Vec<f64>) {
+    runs.iter()
+        .map(|r| {
+            let (lo, hi) = r.sign_change_band().unwrap();
+            let t = &r.time;
+            let inside = t.frequencies.iter().zip(&t.denominator_changes_sign);
+            claim(
+                lo == first && inside.clone().all(|(f, c)| *c == (*f <= hi)),
+                "DENOM changes sign at every frequency up to the edge and at none above",
+            );
+            let (_, edge) = r.singular_band_hz().unwrap();
+            claim(
+                hi <= edge && edge - hi < 1.0,
+                "the closed-form edge bounds the sampled band",
+            );
+            (hi, edge)
+        })
+        .unzip()
+}
+
+/// The consistent entry: where the same formula puts the edge.
+fn consistent_sentence(inputs: &Inputs, metres: &[&OneeqRun]) -> String {
+    let runs = oneeq_consistent_runs(inputs).unwrap();
+    let first = runs[0].time.frequencies[0];
+    let edges: Vec<f64> = runs
+        .iter()
+        .map(|r| r.singular_band_hz().unwrap().1)
+        .collect();
+    claim(
+        runs.iter().all(|r| r.sign_change_band().is_none()) && edges.iter().all(|e| *e < first),
+        "in consistent units DENOM changes sign at no frequency of the sweep",
+    );
+    let ratios = metres
+        .iter()
+        .zip(&edges)
+        .map(|(m, e)| m.singular_band_hz().unwrap().1 / e);
+    format!(
+        "In consistent units (LH in cm, IYYP in kg cm^2 and BTHETH in kg cm^2/s^2 per rad, 100 \
+         times its N cm/rad value: `thesis::study::consistent_inputs`) the same formula places \
+         the edge at {} Hz, {} times lower and below the sweep's {} Hz start: the program's \
+         time loop on these inputs finds DENOM changing sign at no frequency of the sweep, so \
+         there is no singular band at all.",
+        range(edges.iter().copied(), 2),
+        range(ratios, 0),
+        num(first, 1)
+    )
+}
+
+/// What the printed COHER is under the library's estimator, and why.
+fn coherence_sentence(runs: &[OneeqRun]) -> String {
+    let deviation = runs
+        .iter()
+        .flat_map(|r| r.rows.iter().map(|x| (x.coherence - 1.0).abs()));
+    let (_, deviation) = min_max(deviation);
+    claim(deviation < 1e-9, "the library's COHER is 1 in every row");
+    format!(
+        "The printed COHER is 1 (within {}) in every row of every run here because the \
+         library's FTFREQ step is a single unsmoothed 100-sample periodogram, whose coherence \
+         |Sxy|^2/(Sxx Syy) is 1 by construction; FTFREQ itself smooths across frequency \
+         (docs/FTFREQ.md), which with so few degrees of freedom biases its coherence toward 1 \
+         rather than making it identically 1. Either way the printed COHER carried little \
+         information.",
+        sci(deviation.max(f64::EPSILON), 0)
     )
 }
 

@@ -27,7 +27,9 @@ pub use inputs::Inputs;
 pub use model::{Axis, CaseModel, ModelKind, ModelVisitor};
 pub use modes::{case_modes, tuned_case, CaseModes, HeadSpring, TunedCase};
 pub use oneeq::{
-    first_table7_row, oneeq_comparison, oneeq_run, oneeq_runs, OneeqComparison, OneeqRun,
+    b22, consistent_inputs, first_table7_row, oneeq_comparison, oneeq_consistent_runs, oneeq_run,
+    oneeq_runs, sign_change_band, singular_band_hz, ConsistentRun, OneeqComparison, OneeqRun,
+    UNFORCED_RELATIVE_POWER,
 };
 pub use response::{case_response, peak, CaseResponse, Peak};
 pub use statics::{statics_rows, StaticsRow};
