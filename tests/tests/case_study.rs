@@ -13,7 +13,7 @@ use model::analysis::frf::linear_grid;
 use thesis::case::Assumptions;
 use thesis::data::{HelmetCase, TABLE7};
 use thesis::helmet_study::{helmet_dynamics, HelmetDynamics, ModalPoint};
-use thesis::oneeq::{format_table, Entry, OneeqRow};
+use thesis::oneeq::{format_table, Entry, OneeqRow, ONEEQ_PI};
 use thesis::statics::{ear_canal_sensitivity, reading_error, table7, Reading, Table7Comparison};
 use thesis::study::{
     case_response, first_table7_row, oneeq_consistent_runs, oneeq_run, oneeq_runs, Axis,
@@ -634,7 +634,7 @@ fn response_finding(inputs: &Inputs, responses: &[CaseResponse], dynamics: &Dyna
         "\n**Finding.** Under base z excitation the head's theta_H response peaks at {} Hz, at \
          the low modes of the neck (the 4-DOF modes below {} Hz are at {} Hz with the assumed \
          beta_thetaN = {} N m/rad; every peak is within {} Hz of one), not at the 5 Hz \
-         head-bobbing mode: z couples into theta_H only through sin theta_H0. {} The head's \
+         head-bobbing mode. {} {} The head's \
          vertical transmissibility stays near 1 ({} over the band in every case): the head \
          rides on the base. The thesis's 5 Hz z-axis peak is therefore not what this model, \
          with these data, predicts for theta_H (see the ONEEQ section for what the thesis's \
@@ -650,6 +650,7 @@ fn response_finding(inputs: &Inputs, responses: &[CaseResponse], dynamics: &Dyna
         num(inputs.assumptions.beta_theta_n, 0),
         num(min_max(distances).1, 2),
         angles_sentence(inputs),
+        coupling_sentence(inputs, responses),
         range(magnitudes, 2)
     )
 }
@@ -676,7 +677,7 @@ fn angles_sentence(inputs: &Inputs) -> String {
             format!(
                 "the {} helmet's CG {} cm behind it",
                 p.case.name(),
-                num(-m_to_cm(dx), 2)
+                num(-m_to_cm(dx), 3)
             )
         })
         .collect();
@@ -691,11 +692,59 @@ fn angles_sentence(inputs: &Inputs) -> String {
         ),
     };
     format!(
-        "The geometry gives theta_H0 = {} degrees (|sin theta_H0| at most {}), while the neck \
-         leans {} degrees in every case. {behind}",
+        "The geometry gives theta_H0 = {} degrees (|sin theta_H0| = {}), while the neck leans \
+         {} degrees in every case. {behind}",
         range(theta, 2),
-        num(min_max(sin).1, 2),
+        range(sin, 3),
         num(neck_hi, 1)
+    )
+}
+
+/// How z reaches theta_H: in the 1-DOF model only through sin theta_H0 (its z response is
+/// tan theta_H0 times its x response at every frequency, x coupling through cos theta_H0); in
+/// the 4-DOF model through the neck as well (its peaks hardly follow sin theta_H0).
+fn coupling_sentence(inputs: &Inputs, four_dof: &[CaseResponse]) -> String {
+    let grid = linear_grid(RESPONSE_BAND_HZ.0, RESPONSE_BAND_HZ.1, GRID_POINTS);
+    let spring = HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ);
+    let ratio = THESIS_MODAL_DAMPING_RATIO;
+    for c in HelmetCase::ALL {
+        let tan = inputs.case_properties(c).unwrap().theta_h0.tan().abs();
+        let h = |axis| {
+            let r = case_response(inputs, c, ModelKind::OneDof, spring, ratio, axis, &grid);
+            r.unwrap().head_flexion_response().to_vec()
+        };
+        let (z, x) = (h(Axis::Z), h(Axis::X));
+        claim(
+            z.iter()
+                .zip(&x)
+                .all(|(z, x)| (z.norm() - tan * x.norm()).abs() <= 1e-9 * x.norm()),
+            "in the 1-DOF model z reaches theta_H only through sin theta_H0",
+        );
+    }
+    let sin: Vec<f64> = four_dof
+        .iter()
+        .map(|r| inputs.case_properties(r.case).unwrap().theta_h0.sin().abs())
+        .collect();
+    let peaks: Vec<f64> = four_dof
+        .iter()
+        .map(|r| r.head_flexion_peak().unwrap().value)
+        .collect();
+    let spread = |v: &[f64]| {
+        let (lo, hi) = min_max(v.iter().copied());
+        hi / lo
+    };
+    claim(
+        spread(&peaks) < 2.0 && spread(&sin) > 10.0,
+        "the 4-DOF theta_H peaks do not follow sin theta_H0",
+    );
+    format!(
+        "In the 1-DOF model z reaches theta_H only through sin theta_H0 (its theta_H response \
+         to z is tan theta_H0 times that to x at every frequency, in every case); in the 4-DOF \
+         model it also reaches it through the neck: its peaks ({} rad/(m/s^2)) vary by a factor \
+         of {} across the cases while |sin theta_H0| varies by a factor of {}.",
+        range(peaks.iter().copied(), 4),
+        num(spread(&peaks), 1),
+        num(spread(&sin), 0)
     )
 }
 
@@ -722,15 +771,73 @@ fn oneeq(inputs: &Inputs) -> String {
             marked_table(&run)
         ));
     }
-    s.push_str(&format!(
-        "\n`<- unforced` marks a bin at which the forcing QUAD has no power (below {} of its \
-         largest): DC (the mean is removed), 0.5 Hz (the sweep starts at 1 Hz and the 2 s record \
-         holds whole cycles of every excitation frequency) and 25 Hz, the Nyquist frequency of \
-         the 0.02 s steps, at which the 25 Hz forcing sin(OMG TIME) is sampled at its zeros. \
-         There the printed QUAD2/QUAD is a quotient of round-off, not a response.\n",
-        sci(UNFORCED_RELATIVE_POWER, 0)
-    ));
+    s.push_str(&unforced_note(&runs));
     s
+}
+
+/// Why each unforced bin of any run has no forcing, each reason checked on the run's data.
+fn unforced_note(runs: &[OneeqRun]) -> String {
+    let mut reasons: Vec<(f64, String)> = Vec::new();
+    for run in runs {
+        let unforced = run.unforced_rows().unwrap();
+        for (row, _) in run.rows.iter().zip(unforced).filter(|(_, u)| *u) {
+            let f = row.frequency;
+            if !reasons.iter().any(|(g, _)| *g == f) {
+                reasons.push((f, unforced_reason(run, f)));
+            }
+        }
+    }
+    reasons.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let list: Vec<String> = reasons.into_iter().map(|(_, r)| r).collect();
+    format!(
+        "\n`<- unforced` marks a bin at which the forcing QUAD has no power (below {} of its \
+         largest), in any run: {}. There the printed QUAD2/QUAD is a quotient of round-off, \
+         not a response.\n",
+        sci(UNFORCED_RELATIVE_POWER, 0),
+        and_list(&list)
+    )
+}
+
+/// Why the forcing of `run` has no power at bin `f` (Hz); fails if none of the known reasons
+/// holds.
+fn unforced_reason(run: &OneeqRun, f: f64) -> String {
+    let t = &run.time;
+    let record_s = t.time.len() as f64 * (t.time[1] - t.time[0]);
+    let nyquist = 0.5 / (t.time[1] - t.time[0]);
+    if f == 0.0 {
+        return "DC (the mean is removed)".into();
+    }
+    if (f - nyquist).abs() < 1e-9 {
+        let w = 2.0 * ONEEQ_PI * f;
+        let (_, largest) = min_max(t.time.iter().map(|s| (w * s).sin().abs()));
+        claim(
+            largest < 1e-3,
+            "the Nyquist forcing is sampled at its zeros",
+        );
+        return format!(
+            "{} Hz, the Nyquist frequency of the {} s steps, at which the {} Hz forcing \
+             sin(OMG TIME) is sampled at its zeros (|sin| at most {})",
+            num(f, 1),
+            num(t.time[1] - t.time[0], 2),
+            num(f, 1),
+            sci(largest, 0)
+        );
+    }
+    let whole = t.frequencies.iter().all(|g| {
+        let cycles = g * record_s;
+        (cycles - cycles.round()).abs() < 1e-9
+    });
+    claim(
+        whole && !t.frequencies.contains(&f),
+        &format!("the unforced bin at {f} Hz is no excitation frequency"),
+    );
+    format!(
+        "{} Hz (no excitation frequency: the sweep starts at {} Hz, and the {} s record holds \
+         whole cycles of every excitation frequency)",
+        num(f, 1),
+        num(t.frequencies[0], 1),
+        num(record_s, 0)
+    )
 }
 
 /// ONEEQ's printed table with every unforced row marked; a non-finite value fails.
@@ -826,7 +933,10 @@ fn oneeq_finding(inputs: &Inputs) -> String {
          Table 7's spring constants: `B22 = BTHETH - 981 MH LH cos THETH0` is negative in \
          {}, so `A22 - B22/OMG^2` never vanishes. {} {} {} {}\n",
         count_phrase(runs.len(), runs.len(), "runs (every row, both entries)"),
-        prompted_sentence(&runs_of(&runs, Entry::AsPrompted)),
+        prompted_sentence(
+            &runs_of(&runs, Entry::AsPrompted),
+            &runs_of(&runs, Entry::Metres)
+        ),
         metres_sentence(inputs, &runs_of(&runs, Entry::Metres)),
         consistent_sentence(inputs, &runs_of(&runs, Entry::Metres)),
         coherence_sentence(&runs)
@@ -834,7 +944,7 @@ fn oneeq_finding(inputs: &Inputs) -> String {
 }
 
 /// The runs entered as prompted: B22, how small the response is, where its Im peaks.
-fn prompted_sentence(runs: &[&OneeqRun]) -> String {
+fn prompted_sentence(runs: &[&OneeqRun], metres: &[&OneeqRun]) -> String {
     claim(
         runs.iter().all(|r| r.sign_change_band().is_none()),
         "as prompted, DENOM never changes sign",
@@ -849,7 +959,23 @@ fn prompted_sentence(runs: &[&OneeqRun]) -> String {
             .all(|f| (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > 1.0),
         "as prompted there is no 5 Hz peak",
     );
-    let forced_amplitudes = runs.iter().flat_map(|r| {
+    let (small, large) = (largest_forced(runs), largest_forced(metres));
+    claim(small < 1e-3 * large, "as prompted the response is small");
+    format!(
+        "Entered as prompted (cm, kg cm^2) the mix of N cm with kg cm^2/s^2 makes B22 {} and \
+         DENOM never changes sign: the response is small (amplitudes at most {} on the forced \
+         bins, against up to {} entered in metres) with its largest |Im H| at {} Hz, no 5 Hz \
+         peak.",
+        sci_range(runs.iter().map(|r| r.b22()), 1),
+        sci(small, 1),
+        sci(large, 1),
+        range(peaks, 1)
+    )
+}
+
+/// The largest printed amplitude on a forced bin of any of `runs`.
+fn largest_forced(runs: &[&OneeqRun]) -> f64 {
+    let amplitudes = runs.iter().flat_map(|r| {
         let u = r.unforced_rows().unwrap();
         r.rows
             .iter()
@@ -858,14 +984,7 @@ fn prompted_sentence(runs: &[&OneeqRun]) -> String {
             .map(|(x, _)| x.amplitude)
             .collect::<Vec<_>>()
     });
-    format!(
-        "Entered as prompted (cm, kg cm^2) the mix of N cm with kg cm^2/s^2 makes B22 {} and \
-         DENOM never changes sign: the response is small (amplitudes at most {} on the forced \
-         bins) with its largest |Im H| at {} Hz, no 5 Hz peak.",
-        sci_range(runs.iter().map(|r| r.b22()), 1),
-        sci(min_max(forced_amplitudes).1, 1),
-        range(peaks, 1)
-    )
+    min_max(amplitudes).1
 }
 
 /// The runs entered in metres: where B22 changes sign and the band where DENOM does.

@@ -253,3 +253,74 @@ pub fn oneeq_comparison(inputs: &Inputs, entry: Entry) -> Result<Vec<OneeqCompar
         })
         .collect()
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_time_loop_changes_sign_only_inside_the_closed_form_band() {
+        let inputs = Inputs::default();
+        let mut entered: Vec<OneeqInputs> =
+            oneeq_runs(&inputs, &[Entry::AsPrompted, Entry::Metres])
+                .unwrap()
+                .into_iter()
+                .map(|r| r.inputs)
+                .collect();
+        entered.extend(
+            oneeq_consistent_runs(&inputs)
+                .unwrap()
+                .iter()
+                .map(|r| r.inputs),
+        );
+        let mut changes = 0;
+        for inp in entered {
+            let t = time_domain(&inp).unwrap();
+            let band = singular_band_hz(&inp);
+            for (f, c) in t.frequencies.iter().zip(&t.denominator_changes_sign) {
+                if *c {
+                    let (lo, hi) = band.expect("a sign change needs a band");
+                    assert!(lo <= *f && *f <= hi, "{f} Hz outside {lo}-{hi}");
+                    changes += 1;
+                }
+            }
+        }
+        assert!(changes > 0, "the metres entry changes sign somewhere");
+    }
+
+    #[test]
+    fn consistent_inputs_are_si_scaled_by_ten_thousand() {
+        let inputs = Inputs::default();
+        let p = inputs.case_properties(HelmetCase::Center).unwrap();
+        let inp = consistent_inputs(&p, 150.0);
+        let m = p.head_helmet.mass;
+        let g = ONEEQ_GRAV / 100.0;
+        let si_b22 = 1.50 - m * g * p.len_h * p.theta_h0.cos();
+        let si_a22 = m * p.len_h * p.len_h + p.head_helmet.inertia_cg[(1, 1)];
+        assert!((b22(&inp) - 1e4 * si_b22).abs() < 1e-9 * b22(&inp).abs());
+        let a22 = inp.mh * inp.lh * inp.lh + inp.iyyp;
+        assert!((a22 - 1e4 * si_a22).abs() < 1e-9 * a22);
+        // Below the sweep, as in SI: 1.50 N m/rad is above half the gravitational stiffness.
+        let (_, edge) = singular_band_hz(&inp).unwrap();
+        assert!(edge > 0.0 && edge < 1.0, "{edge}");
+    }
+
+    #[test]
+    fn the_unforced_bins_are_dc_half_a_hertz_and_nyquist() {
+        let inputs = Inputs::default();
+        let row = first_table7_row(HelmetCase::Center).unwrap();
+        for entry in [Entry::AsPrompted, Entry::Metres] {
+            let run = oneeq_run(&inputs, row, entry).unwrap();
+            let unforced: Vec<f64> = run
+                .rows
+                .iter()
+                .zip(run.unforced_rows().unwrap())
+                .filter(|(_, u)| *u)
+                .map(|(r, _)| r.frequency)
+                .collect();
+            assert_eq!(unforced, [0.0, 0.5, 25.0], "{entry:?}");
+            let (f, _) = run.forced_imaginary_peak().unwrap().unwrap();
+            assert!(!unforced.contains(&f));
+        }
+    }
+}
