@@ -50,8 +50,15 @@ const THESIS_CONTINUOUS_NEGATIVE_N_CM: f64 = 210.0;
 const NEAR_ONE: f64 = 0.1;
 
 /// How close (Hz) a theta_H peak must be to a natural frequency for the document to say it is
-/// "at" that mode, and how far from the head-bobbing frequency it must be to be "not at" it.
+/// "at" that mode.
 const AT_MODE_HZ: f64 = 0.25;
+
+/// A frequency "near" the head-bobbing frequency is within this, Hz; one "not at" it is
+/// farther than [`NOT_AT_BOBBING_HZ`].
+const NEAR_BOBBING_HZ: f64 = 1.5;
+
+/// See [`NEAR_BOBBING_HZ`], Hz.
+const NOT_AT_BOBBING_HZ: f64 = 1.0;
 
 /// The low modes of the neck: natural frequencies below this, Hz.
 const LOW_MODE_HZ: f64 = 2.0;
@@ -479,7 +486,7 @@ fn dynamics_finding(inputs: &Inputs, dynamics: &Dynamics) -> String {
         "\n**Finding.** In consistent units every Table 7 spring constant ({} N cm/rad = {} N \
          m/rad) is below the gravitational stiffness m_H g L_H cos theta_H0 of the head ({} N \
          m/rad, the 1-DOF model's stability threshold): the upright posture is unstable at \
-         every Table 7 value in every case, in each of the {} models ({}). A 5 Hz \
+         every Table 7 value in every case, in each of the {} models ({}). A {bobbing} Hz \
          head-bobbing mode needs {}.\n\n",
         range(dyn_n_cm.clone(), 1),
         range(dyn_n_cm.map(n_cm_to_n_m), 2),
@@ -496,7 +503,8 @@ fn dynamics_finding(inputs: &Inputs, dynamics: &Dynamics) -> String {
                 .iter()
                 .map(|(m, d)| target_phrase(*m, d))
                 .collect::<Vec<_>>()
-        )
+        ),
+        bobbing = num(HEAD_BOBBING_FREQUENCY_HZ, 0)
     )
 }
 
@@ -604,7 +612,7 @@ fn peak_distances(responses: &[CaseResponse], dynamics: &Dynamics) -> Vec<f64> {
                 &format!("the {} theta_H peak is at a low neck mode", r.case.name()),
             );
             claim(
-                (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > 1.0,
+                (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > NOT_AT_BOBBING_HZ,
                 "the theta_H peak is not at the head-bobbing mode",
             );
             (near - f).abs()
@@ -633,10 +641,10 @@ fn response_finding(inputs: &Inputs, responses: &[CaseResponse], dynamics: &Dyna
     format!(
         "\n**Finding.** Under base z excitation the head's theta_H response peaks at {} Hz, at \
          the low modes of the neck (the 4-DOF modes below {} Hz are at {} Hz with the assumed \
-         beta_thetaN = {} N m/rad; every peak is within {} Hz of one), not at the 5 Hz \
-         head-bobbing mode. {} {} The head's \
+         beta_thetaN = {} N m/rad; every peak is within {} Hz of one), not at the {bobbing} \
+         Hz head-bobbing mode. {} {} The head's \
          vertical transmissibility stays near 1 ({} over the band in every case): the head \
-         rides on the base. The thesis's 5 Hz z-axis peak is therefore not what this model, \
+         rides on the base. The thesis's {bobbing} Hz z-axis peak is therefore not what this model, \
          with these data, predicts for theta_H (see the ONEEQ section for what the thesis's \
          program did produce).\n\n",
         range(
@@ -651,7 +659,8 @@ fn response_finding(inputs: &Inputs, responses: &[CaseResponse], dynamics: &Dyna
         num(min_max(distances).1, 2),
         angles_sentence(inputs),
         coupling_sentence(inputs, responses),
-        range(magnitudes, 2)
+        range(magnitudes, 2),
+        bobbing = num(HEAD_BOBBING_FREQUENCY_HZ, 0)
     )
 }
 
@@ -956,7 +965,7 @@ fn prompted_sentence(runs: &[&OneeqRun], metres: &[&OneeqRun]) -> String {
     claim(
         peaks
             .iter()
-            .all(|f| (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > 1.0),
+            .all(|f| (f - HEAD_BOBBING_FREQUENCY_HZ).abs() > NOT_AT_BOBBING_HZ),
         "as prompted there is no 5 Hz peak",
     );
     let (small, large) = (largest_forced(runs), largest_forced(metres));
@@ -964,12 +973,13 @@ fn prompted_sentence(runs: &[&OneeqRun], metres: &[&OneeqRun]) -> String {
     format!(
         "Entered as prompted (cm, kg cm^2) the mix of N cm with kg cm^2/s^2 makes B22 {} and \
          DENOM never changes sign: the response is small (amplitudes at most {} on the forced \
-         bins, against up to {} entered in metres) with its largest |Im H| at {} Hz, no 5 Hz \
+         bins, against up to {} entered in metres) with its largest |Im H| at {} Hz, no {} Hz \
          peak.",
         sci_range(runs.iter().map(|r| r.b22()), 1),
         sci(small, 1),
         sci(large, 1),
-        range(peaks, 1)
+        range(peaks, 1),
+        num(HEAD_BOBBING_FREQUENCY_HZ, 0)
     )
 }
 
@@ -999,7 +1009,10 @@ fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
         "B22 changes sign near the thesis's 210 N cm/rad (center helmet)",
     );
     let (_, off) = min_max(tops.iter().map(|t| (t - HEAD_BOBBING_FREQUENCY_HZ).abs()));
-    claim(off <= 1.5, "the edge is near 5 Hz for every case");
+    claim(
+        off <= NEAR_BOBBING_HZ,
+        "the edge is near 5 Hz for every case",
+    );
     format!(
         "Entered in metres (LH in m, IYYP in kg m^2, BTHETH in N cm/rad, for which `981 MH LH` \
          is in N cm), B22 changes sign at 981 MH LH cos THETH0 = {} N cm/rad ({} for the center \
@@ -1007,7 +1020,7 @@ fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
          deflections'), and for Table 7's values the time-varying term `ZDENOM` drives DENOM \
          through zero at every excitation frequency from {} Hz up to {} Hz, where the response \
          is singular, and at none above (in closed form |A22 - B22/OMG^2| < |ZDENOM|'s \
-         amplitude up to {} Hz). That edge lies within {} Hz of 5 Hz for every case: a \
+         amplitude up to {} Hz). That edge lies within {} Hz of {} Hz for every case: a \
          candidate origin of the thesis's 'single resonant peak near 5 Hz', an artifact of a \
          division by a vanishing parametric denominator, not a natural frequency of the model.",
         range(zeros, 0),
@@ -1016,7 +1029,8 @@ fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
         num(first, 1),
         range(tops.iter().copied(), 1),
         range(edges, 2),
-        num(off, 1)
+        num(off, 1),
+        num(HEAD_BOBBING_FREQUENCY_HZ, 0)
     )
 }
 
