@@ -312,13 +312,19 @@ fn statics_finding(rows: &[Table7Comparison]) -> String {
         ordering(rows, |r| reading(r, Reading::Stated)),
     );
     claim(printed != computed, "the ordering is not reproduced");
+    let moved = printed
+        .split(" > ")
+        .zip(computed.split(" > "))
+        .filter(|(a, b)| a != b)
+        .count();
     format!(
         "\n**Finding.** Table 7's static values do not reproduce under any of these readings \
          (every RMS is above ln 2 = {}, or undefined). The stated condition beta theta_H0 = m_H \
          L_H g sin theta_H0 gives m_H g L_H sin(theta_H0)/theta_H0, {} N cm/rad, within {}% of \
          m_H g L_H for every helmet (sin(theta)/theta >= {} for the angles the geometry gives); \
          the printed {} N cm/rad would need L_H of {} cm. The ordering is not reproduced \
-         either (printed: {printed}; stated condition: {computed}). {}\n\nSensitivity to the \
+         either (printed: {printed}; stated condition: {computed}; {} of the {} helmets change \
+         place). {}\n\nSensitivity to the \
          ear-canal assumption (stated condition, N cm/rad):\n\n",
         num(misfit, 2),
         range(stated, 0),
@@ -326,6 +332,8 @@ fn statics_finding(rows: &[Table7Comparison]) -> String {
         num(sinc_min, 3),
         range(rows.iter().map(|r| r.printed_static), 0),
         range(rows.iter().map(|r| r.len_h_needed_cm), 1),
+        moved,
+        printed.split(" > ").count(),
         four_dof_sentence(rows)
     )
 }

@@ -20,6 +20,6 @@ pub const HEAD_BOBBING_FREQUENCY_HZ: f64 = 5.0;
 pub const RESPONSE_BAND_HZ: (f64, f64) = (0.5, ONEEQ_FMAX);
 
 /// The initial guess of the 1-DOF fit's spring, N·cm/rad: near the `beta_thetaH` that puts the
-/// 1-DOF head-bobbing mode at [`HEAD_BOBBING_FREQUENCY_HZ`] (3560-3830 N·cm/rad over the
+/// 1-DOF head-bobbing mode at [`HEAD_BOBBING_FREQUENCY_HZ`] (3565-3833 N·cm/rad over the
 /// helmets), so Levenberg-Marquardt starts in the right basin.
 pub const FIT_INITIAL_BETA_N_CM: f64 = 3760.0;
