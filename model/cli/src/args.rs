@@ -256,6 +256,10 @@ pub struct FitArgs {
     /// Initial damping guess.
     #[arg(long, allow_negative_numbers = true, default_value_t = THESIS_MODAL_DAMPING_RATIO)]
     pub zeta0: f64,
+    /// Accept a poor fit (R^2 below 0.8, or a parameter at its bound) with exit status 0;
+    /// without it a poor fit prints its result and fails.
+    #[arg(long)]
+    pub accept_poor: bool,
 }
 
 /// `report`.

@@ -3,7 +3,7 @@
 
 use model::analysis::fit::{band_weights, read_frf_csv, MIN_POINTS};
 use model::models::ThetaH1;
-use thesis::fit::{fit_theta_h1_with, ThetaH1FitOptions};
+use thesis::fit::{fit_theta_h1_multistart, ThetaH1FitOptions};
 use thesis::study::Inputs;
 use thesis::units::{n_cm_to_n_m, n_m_to_n_cm};
 
@@ -39,7 +39,7 @@ pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
         }
         opts.fit.weights = Some(weights);
     }
-    let r = fit_theta_h1_with(
+    let m = fit_theta_h1_multistart(
         &p,
         &inp.assumptions,
         &data,
@@ -48,21 +48,35 @@ pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
         &opts,
     )
     .map_err(CliError::from_source)?;
+    let r = &m.best;
     let gain = r.gain.map_or(String::new(), |(g, s)| {
         format!("input gain: {g:.4} +- {s:.4}\n")
     });
-    Ok(format!(
+    let quality = r.quality();
+    let text = format!(
         "fitted 1-DOF theta_H model, case {} ({} points)\nbeta_thetaH = {:.2} +- {:.2} N cm/rad\nzeta = {:.4} +- {:.4}\n{gain}\
-         resonance {:.3} +- {:.3} Hz\nrelative rms residual {:.4}\ntermination: {}\n",
+         correlation(beta, zeta) = {:.3}\nresonance {:.3} +- {:.3} Hz\nrelative rms residual {:.4}\n\
+         starts: {} of {} converged, {} agree with the best within 1%\ntermination: {}\nfit quality: {}\n",
         case.name(),
         r.points,
         n_m_to_n_cm(r.beta),
         n_m_to_n_cm(r.beta_std),
         r.zeta,
         r.zeta_std,
+        r.correlation,
         r.natural_frequency_hz,
         r.natural_frequency_std_hz,
         r.relative_rms,
-        r.termination
-    ))
+        m.converged,
+        m.starts,
+        m.agreeing,
+        r.termination,
+        quality.verdict()
+    );
+    if quality.is_poor() && !a.accept_poor {
+        return Err(CliError::msg(format!(
+            "{text}the fit is poor (see above): give --accept-poor to accept it"
+        )));
+    }
+    Ok(text)
 }

@@ -369,5 +369,148 @@ fn result(lin: &ThetaH1Linear, fit: FrequencyFit, free_gain: bool, weights: &[f6
     }
 }
 
+/// The share of the data's variation a fit must explain to count as a fit, `R^2 = 1 -
+/// relative_rms^2`. 0.8 (a relative RMS residual up to 0.45) admits the 1-DOF model fitted
+/// above the neck modes of 4-DOF data (R^2 = 0.86 on the shipped fixture, a structurally
+/// imperfect but meaningful fit) and refuses the same model forced across the neck mode
+/// (0.55) and any fit of noise (about 0).
+pub const MIN_EXPLAINED: f64 = 0.8;
+
+/// How many standard errors from a bound an estimate counts as "at" it.
+pub const AT_BOUND_STD: f64 = 2.0;
+
+/// A fit's own judgement of itself.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FitQuality {
+    /// `R^2 = 1 - relative_rms^2`: the share of the data's variation the fit explains.
+    pub explained: f64,
+    /// Parameters within [`AT_BOUND_STD`] standard errors of a bound, each as a sentence.
+    pub at_bounds: Vec<String>,
+}
+
+impl FitQuality {
+    /// Whether the fit explains too little of the data ([`MIN_EXPLAINED`]) or leans on a bound.
+    pub fn is_poor(&self) -> bool {
+        self.explained < MIN_EXPLAINED || !self.at_bounds.is_empty()
+    }
+
+    /// The verdict as a sentence: why the fit is poor, or that it is acceptable.
+    pub fn verdict(&self) -> String {
+        let mut why = Vec::new();
+        if self.explained < MIN_EXPLAINED {
+            why.push(format!(
+                "it explains {:.0}% of the data's variation (R^2 = {:.3}, at least {MIN_EXPLAINED} \
+                 needed)",
+                100.0 * self.explained.max(0.0),
+                self.explained
+            ));
+        }
+        why.extend(self.at_bounds.iter().cloned());
+        if why.is_empty() {
+            format!(
+                "acceptable: R^2 = {:.3}, no parameter at a bound",
+                self.explained
+            )
+        } else {
+            format!("poor: {}", why.join("; "))
+        }
+    }
+}
+
+impl FitResult {
+    /// The fit's quality: how much of the data it explains, and which estimates sit at a bound
+    /// (zeta at 0, beta at the stability threshold).
+    pub fn quality(&self) -> FitQuality {
+        let mut at_bounds = Vec::new();
+        if self.zeta < AT_BOUND_STD * self.zeta_std {
+            at_bounds.push(format!(
+                "zeta = {:.4} is within {AT_BOUND_STD} standard errors ({:.4}) of its bound 0",
+                self.zeta, self.zeta_std
+            ));
+        }
+        if self.beta - self.beta_min < AT_BOUND_STD * self.beta_std {
+            at_bounds.push(format!(
+                "beta is within {AT_BOUND_STD} standard errors of the stability threshold"
+            ));
+        }
+        FitQuality {
+            explained: 1.0 - self.relative_rms * self.relative_rms,
+            at_bounds,
+        }
+    }
+}
+
+/// The best of several fits from a grid of starts, and how many starts agree with it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct MultiStartFit {
+    /// The fit with the smallest residual.
+    pub best: FitResult,
+    /// Starts tried.
+    pub starts: usize,
+    /// Starts that ended in a fit (the others failed with a typed error).
+    pub converged: usize,
+    /// Converged starts whose beta and zeta are within 1% of the best's.
+    pub agreeing: usize,
+}
+
+/// The start strategy: a 3 x 3 grid of `beta` (half, once and twice the initial guess) and
+/// `zeta` (0.05, the initial guess, 0.5) around `initial`. Levenberg-Marquardt finds the
+/// minimum nearest its start; a lightly damped resonance has neighbouring minima (locking
+/// onto another mode), and the grid shows whether the answer depends on the start.
+pub fn start_grid(initial: (f64, f64)) -> Vec<(f64, f64)> {
+    let mut starts = Vec::new();
+    for b in [0.5, 1.0, 2.0] {
+        for z in [0.05, initial.1, 0.5] {
+            starts.push((initial.0 * b, z));
+        }
+    }
+    starts
+}
+
+/// [`fit_theta_h1_with`] from every start of [`start_grid`], keeping the smallest residual.
+/// The error of the initial guess's own start is returned when no start converges.
+pub fn fit_theta_h1_multistart(
+    props: &CaseProperties,
+    assumptions: &Assumptions,
+    data: &MeasuredFrf,
+    channel: usize,
+    initial: (f64, f64),
+    options: &ThetaH1FitOptions,
+) -> Result<MultiStartFit, FitError> {
+    let starts = start_grid(initial);
+    let mut fits = Vec::new();
+    let mut first_error = None;
+    for start in &starts {
+        match fit_theta_h1_with(props, assumptions, data, channel, *start, options) {
+            Ok(f) => fits.push(f),
+            Err(e) => {
+                if *start == initial || first_error.is_none() {
+                    first_error = Some(e);
+                }
+            }
+        }
+    }
+    let Some(best) = fits
+        .iter()
+        .min_by(|a, b| a.residual_rms.total_cmp(&b.residual_rms))
+        .cloned()
+    else {
+        return Err(
+            first_error.unwrap_or_else(|| FitError::InvalidInput("no start was tried".to_string()))
+        );
+    };
+    let near = |a: f64, b: f64| (a - b).abs() <= 0.01 * b.abs().max(f64::MIN_POSITIVE);
+    let agreeing = fits
+        .iter()
+        .filter(|f| near(f.beta, best.beta) && near(f.zeta, best.zeta))
+        .count();
+    Ok(MultiStartFit {
+        best,
+        starts: starts.len(),
+        converged: fits.len(),
+        agreeing,
+    })
+}
+
 #[cfg(test)]
 mod tests;
