@@ -27,7 +27,11 @@ pub fn run(a: &FrfArgs, inp: &Inputs) -> Result<String, CliError> {
             StudyError::NoSteadyResponse(_) => CliError::with_hint(e, "raise --beta"),
             e => CliError::from(e),
         })?;
-    write_files(&table(&r), &a.out)?;
+    // The table of every frequency is only made when a file asks for it: at a million points
+    // its text is over a gigabyte, and the terminal shows only the summary.
+    if a.out.csv.is_some() || a.out.json.is_some() {
+        write_files(&table(&r), &a.out)?;
+    }
     Ok(summary(a, &r))
 }
 
