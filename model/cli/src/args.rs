@@ -260,6 +260,9 @@ pub struct FitArgs {
     /// without it a poor fit prints its result and fails.
     #[arg(long)]
     pub accept_poor: bool,
+    /// Machine-readable output: the estimates with their standard errors and units.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// `report`.

@@ -73,3 +73,42 @@ fn the_fixture_without_free_gain_is_poor_and_with_it_acceptable() {
     );
     assert!(stdout.contains("correlation(beta, zeta) = "), "{stdout}");
 }
+
+#[test]
+fn an_accepted_fit_writes_its_estimates_as_csv_and_json() {
+    let dir = std::env::temp_dir().join(format!("headneck-fit-out-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).unwrap();
+    let (csv, json) = (dir.join("fit.csv"), dir.join("fit.json"));
+    let o = fit(&[
+        "--data",
+        FIXTURE,
+        "--free-gain",
+        "--band-low",
+        "2.5",
+        "--csv",
+        csv.to_str().unwrap(),
+        "--json",
+        json.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let text = std::fs::read_to_string(&csv).unwrap();
+    assert!(
+        text.starts_with("quantity,value,std_error,unit\n"),
+        "{text}"
+    );
+    let beta = text
+        .lines()
+        .find(|l| l.starts_with("beta_theta_h,"))
+        .unwrap();
+    let v: f64 = beta.split(',').nth(1).unwrap().parse().unwrap();
+    assert!((v - 3848.5).abs() < 0.1, "{beta}");
+    assert!(beta.ends_with(",N*cm/rad"), "{beta}");
+    let j = std::fs::read_to_string(&json).unwrap();
+    assert!(j.contains("\"r_squared\"") && !j.contains("NaN"), "{j}");
+    // A poor fit writes nothing.
+    std::fs::remove_file(&csv).unwrap();
+    let o = fit(&["--data", FIXTURE, "--csv", csv.to_str().unwrap()]);
+    assert_eq!(o.status.code(), Some(1));
+    assert!(!csv.exists());
+    std::fs::remove_dir_all(&dir).unwrap();
+}

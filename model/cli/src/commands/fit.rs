@@ -3,7 +3,10 @@
 
 use model::analysis::fit::{band_weights, read_frf_csv, MIN_POINTS};
 use model::models::ThetaH1;
-use thesis::fit::{fit_theta_h1_multistart, ThetaH1FitOptions};
+use thesis::fit::{fit_theta_h1_multistart, FitResult, ThetaH1FitOptions};
+
+use crate::output::write_files;
+use crate::table::Table;
 use thesis::study::Inputs;
 use thesis::units::{n_cm_to_n_m, n_m_to_n_cm};
 
@@ -78,5 +81,26 @@ pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
             "{text}the fit is poor (see above): give --accept-poor to accept it"
         )));
     }
+    write_files(&estimates(r), &a.out)?;
     Ok(text)
+}
+
+/// The estimates as a table: one row per quantity, with its standard error and unit.
+fn estimates(r: &FitResult) -> Table {
+    let mut t = Table::new(&["quantity", "value", "std_error", "unit"]);
+    // A quantity without a standard error (R^2) leaves that cell empty.
+    let mut row = |q: &str, v: f64, s: Option<f64>, unit: &str| {
+        let s = s.map_or(String::new(), |s| format!("{s:.6e}"));
+        t.push(vec![q.to_string(), format!("{v:.6e}"), s, unit.to_string()]);
+    };
+    let (beta, beta_std) = (n_m_to_n_cm(r.beta), n_m_to_n_cm(r.beta_std));
+    row("beta_theta_h", beta, Some(beta_std), "N*cm/rad");
+    row("zeta", r.zeta, Some(r.zeta_std), "1");
+    if let Some((g, s)) = r.gain {
+        row("input_gain", g, Some(s), "1");
+    }
+    let (f, f_std) = (r.natural_frequency_hz, r.natural_frequency_std_hz);
+    row("resonance", f, Some(f_std), "Hz");
+    row("r_squared", r.quality().explained, None, "1");
+    t
 }
