@@ -11,7 +11,13 @@ fn lagrangian_names(source: &str) -> Vec<String> {
     let mut names = Vec::new();
     for item in file.items {
         let syn::Item::Macro(m) = item else { continue };
-        if !m.mac.path.is_ident("lagrangian") {
+        // `lagrangian!`, `model::lagrangian!` or `crate::lagrangian!`.
+        if m.mac
+            .path
+            .segments
+            .last()
+            .is_none_or(|s| s.ident != "lagrangian")
+        {
             continue;
         }
         // `#[doc = ...]* [pub] Name { ... }`: the first identifier that is not `pub`, outside
@@ -41,7 +47,15 @@ fn every_model_file_block_is_in_the_catalog() {
             "model/src/models/{}",
             path.file_name().unwrap().to_string_lossy()
         );
-        for name in lagrangian_names(&text) {
+        let names = lagrangian_names(&text);
+        // Every invocation in the file is a top-level item the scan saw (none hidden in a
+        // nested module, which the scan would miss).
+        assert_eq!(
+            names.len(),
+            text.matches("lagrangian! {").count(),
+            "{rel}: a lagrangian! block the scan does not see"
+        );
+        for name in names {
             let entry = CATALOG.iter().find(|e| e.name == name).unwrap_or_else(|| {
                 panic!("{name} ({rel}) is not in the catalog: add it to model::for_each_model!")
             });
@@ -66,6 +80,6 @@ fn every_model_file_block_is_in_the_catalog() {
 
 #[test]
 fn the_scan_finds_blocks_and_skips_other_macros() {
-    let src = "lagrangian! { /// doc\n pub A { } }\nprintln!(\"x\");\nlagrangian! { B { } }";
+    let src = "lagrangian! { /// doc\n pub A { } }\nprintln!(\"x\");\nmodel::lagrangian! { B { } }";
     assert_eq!(lagrangian_names(src), ["A", "B"]);
 }

@@ -72,6 +72,16 @@ fn same_file(a: &Path, b: &Path) -> bool {
         };
         Some((dir.canonicalize().ok()?, p.file_name()?.to_owned()))
     };
+    // Both exist: one file under two names (a link) has one device and inode.
+    #[cfg(unix)]
+    {
+        use std::os::unix::fs::MetadataExt;
+        if let (Ok(x), Ok(y)) = (std::fs::metadata(a), std::fs::metadata(b)) {
+            if (x.dev(), x.ino()) == (y.dev(), y.ino()) {
+                return true;
+            }
+        }
+    }
     match (identity(a), identity(b)) {
         (Some(x), Some(y)) => x == y,
         _ => std::path::absolute(a).ok() == std::path::absolute(b).ok(),

@@ -64,6 +64,26 @@ fn csv_and_json_into_one_file_is_refused() {
         );
     }
     assert!(!std::path::Path::new(f).exists(), "nothing is written");
+    // One file under two names: a hard link.
+    let first = dir.join("first.txt");
+    let link = dir.join("link.txt");
+    std::fs::write(&first, "x").unwrap();
+    std::fs::hard_link(&first, &link).unwrap();
+    refused(
+        &[
+            "cases",
+            "--csv",
+            first.to_str().unwrap(),
+            "--json",
+            link.to_str().unwrap(),
+        ],
+        "--csv and --json name the same file",
+    );
+    assert_eq!(
+        std::fs::read_to_string(&first).unwrap(),
+        "x",
+        "nothing is written"
+    );
     let json = dir.join("out.json");
     succeeds(&["cases", "--csv", f, "--json", json.to_str().unwrap()]);
     std::fs::remove_dir_all(&dir).unwrap();
