@@ -1123,3 +1123,34 @@ fn case_study_document_is_current() {
         "docs/CASE_STUDY.md is out of date: run HEADNECK_BLESS=1 cargo test -p headneck-tests --test case_study"
     );
 }
+
+/// The README's summary of the case study quotes numbers of the generated document; each
+/// range or decimal it quotes must be one the document computes, so the README cannot keep a
+/// number the library no longer gives.
+#[test]
+fn readme_summary_quotes_the_document() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md"))
+        .expect("README.md is readable");
+    let start = readme
+        .find("generated from the library by a test. In short:")
+        .expect("the README summarises the case study");
+    let end = start
+        + readme[start..]
+            .find("Each number above")
+            .expect("the summary ends with its provenance sentence");
+    let summary = &readme[start..end];
+    let document = render();
+    let quoted: Vec<&str> = summary
+        .split(|c: char| c.is_whitespace() || "(),;:".contains(c))
+        .map(|t| t.trim_end_matches(['.', ',']))
+        .filter(|t| t.chars().next().is_some_and(|c| c.is_ascii_digit()))
+        .filter(|t| t.contains('-') || t.contains('.'))
+        .collect();
+    assert!(quoted.len() >= 10, "the scan found the summary's figures: {quoted:?}");
+    for q in quoted {
+        assert!(
+            document.contains(q),
+            "README quotes `{q}`, which docs/CASE_STUDY.md does not compute"
+        );
+    }
+}
