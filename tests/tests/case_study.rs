@@ -1146,7 +1146,10 @@ fn readme_summary_quotes_the_document() {
         .filter(|t| t.chars().next().is_some_and(|c| c.is_ascii_digit()))
         .filter(|t| t.contains('-') || t.contains('.'))
         .collect();
-    assert!(quoted.len() >= 10, "the scan found the summary's figures: {quoted:?}");
+    assert!(
+        quoted.len() >= 10,
+        "the scan found the summary's figures: {quoted:?}"
+    );
     for q in quoted {
         assert!(
             document.contains(q),
