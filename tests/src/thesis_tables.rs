@@ -544,8 +544,11 @@ pub fn differences<'a>(
 pub struct Finding {
     /// Identifier (`T3-2`).
     pub id: String,
-    /// `misprint`, `substantive` or `method`.
+    /// `misprint`, `substantive`, `ocr-ambiguous` or `method`.
     pub class: String,
+    /// The root cause (`RC1`, an id of `tests/thesis/root_causes.txt`) of a misprint or a
+    /// substantive finding; several findings may share one.
+    pub root_cause: Option<String>,
     /// One-line title.
     pub title: String,
     /// Difference keys (`table3 | theta_n | coefficient of ...`) this finding explains.
@@ -561,7 +564,7 @@ pub struct Finding {
 
 /// The keys of a finding's lines; any other `word:` at the start of a line is an error, so a
 /// misspelled key cannot turn into evidence text.
-pub const FINDING_KEYS: [&str; 4] = ["title", "covers", "equal-in", "zero-in-both"];
+pub const FINDING_KEYS: [&str; 5] = ["title", "covers", "equal-in", "zero-in-both", "root-cause"];
 
 /// `Some(word)` when the line starts with `word:` (letters, digits, `-`, `_`) that is not one
 /// of [`FINDING_KEYS`] followed by a space or the end of the line.
@@ -592,12 +595,13 @@ pub fn parse_findings(text: &str) -> Result<Vec<Finding>, String> {
                 .next()
                 .ok_or(format!("line {}: no class", i + 1))?
                 .to_string();
-            if !["misprint", "substantive", "method"].contains(&class.as_str()) {
+            if !["misprint", "substantive", "ocr-ambiguous", "method"].contains(&class.as_str()) {
                 return Err(format!("line {}: unknown class `{class}`", i + 1));
             }
             out.push(Finding {
                 id,
                 class,
+                root_cause: None,
                 title: String::new(),
                 covers: Vec::new(),
                 equal_in: None,
@@ -623,6 +627,11 @@ pub fn parse_findings(text: &str) -> Result<Vec<Finding>, String> {
             f.equal_in = Some(c.trim().to_string());
         } else if let Some(c) = line.strip_prefix("zero-in-both: ") {
             f.zero_in_both.push(c.trim().to_string());
+        } else if let Some(c) = line.strip_prefix("root-cause: ") {
+            if f.root_cause.is_some() {
+                return Err(format!("line {}: a second `root-cause`", i + 1));
+            }
+            f.root_cause = Some(c.trim().to_string());
         } else if let Some(key) = unknown_key(line) {
             return Err(format!(
                 "line {}: unknown key `{key}:` (keys: {})",
