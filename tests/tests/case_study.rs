@@ -13,7 +13,7 @@ use model::analysis::frf::linear_grid;
 use thesis::case::Assumptions;
 use thesis::data::{HelmetCase, TABLE7};
 use thesis::helmet_study::{helmet_dynamics, HelmetDynamics, ModalPoint};
-use thesis::oneeq::{format_table, Entry, OneeqRow, ONEEQ_PI};
+use thesis::oneeq::{format_printed, format_table, Entry, OneeqRow, ONEEQ_PI};
 use thesis::statics::{ear_canal_sensitivity, reading_error, table7, Reading, Table7Comparison};
 use thesis::study::{
     case_response, first_table7_row, oneeq_consistent_runs, oneeq_run, oneeq_runs, Axis,
@@ -767,9 +767,19 @@ fn coupling_sentence(inputs: &Inputs, four_dof: &[CaseResponse]) -> String {
 
 fn oneeq(inputs: &Inputs) -> String {
     let mut s = String::from(
-        "## ONEEQ.FOR reproduced (its own unit mix)\n\n| Table 7 row | beta N cm/rad | entry | \
-         A22 - B22/omega^2 root Hz | DENOM changes sign for f in Hz | largest Im H on a forced \
-         bin at Hz |\n|---|---:|---|---:|---|---:|\n",
+        "## ONEEQ.FOR reproduced (its own unit mix)\n\nThe spectral step is emulated as \
+         `docs/FTFREQ.md` describes IMSL FTFREQ (a lag-window estimate with FCOUNT = 50 lags and \
+         the 0.23/0.54/0.23 smoothing, `thesis::ftfreq`), and the program's print loop is \
+         reproduced quantity for quantity (`thesis::oneeq::printed`): FREQ(I), XSPECT(I+FCOUNT), \
+         AMPHAS(I), PHASANG = 360 AMPHAS(I+FCOUNT) and COHER(I). XSPECT(I+FCOUNT) is the \
+         quadrature spectrum of the line 0.5 Hz below FREQ(I) (the cospectrum at the Nyquist \
+         line for I = 1): the thesis's 'imaginary' column. The last column is an option kept \
+         for comparison, clearly not what ONEEQ printed: the imaginary part of the periodogram \
+         transfer estimate H = Sxy/Sxx.\n\n| Table 7 row | beta N cm/rad | entry | \
+         A22 - B22/omega^2 root Hz | DENOM changes sign for f in Hz | printed: largest \
+         \\|XSPECT(I+FCOUNT)\\| at FREQ Hz | printed: largest AMPHAS(I) at FREQ Hz | printed \
+         COHER | periodogram option: largest Im H on a forced bin at Hz |\n\
+         |---|---:|---|---:|---|---:|---:|---|---:|\n",
     );
     let runs = oneeq_runs(inputs, &ENTRIES).unwrap();
     for run in &runs {
@@ -782,8 +792,15 @@ fn oneeq(inputs: &Inputs) -> String {
         let (_, entered) = entry_labels(entry);
         let run = oneeq_run(inputs, center, entry).unwrap();
         s.push_str(&format!(
-            "\nONEEQ's output table, center {mass} kg helmet, BTHETH = {}, entered {entered}:\n\n\
-             ```text\n{}```\n",
+            "\nWhat ONEEQ printed (FTFREQ emulated), center {mass} kg helmet, BTHETH = {}, \
+             entered {entered}:\n\n```text\n{}```\n",
+            center.dynamic_n_cm,
+            format_printed(&run.printed)
+        ));
+        s.push_str(&format!(
+            "\nPeriodogram option (a transfer estimate H = Sxy/Sxx of one unsmoothed segment; \
+             not what ONEEQ printed), center {mass} kg helmet, BTHETH = {}, entered \
+             {entered}:\n\n```text\n{}```\n",
             center.dynamic_n_cm,
             marked_table(&run)
         ));
@@ -924,9 +941,20 @@ fn oneeq_row(run: &OneeqRun) -> String {
         .forced_imaginary_peak()
         .unwrap()
         .map_or("-".to_string(), |(f, _)| num(f, 1));
+    let xspect = run
+        .printed
+        .largest_xspect()
+        .map_or("-".to_string(), |(f, _)| num(f, 1));
+    let amphas = run
+        .printed
+        .largest_amphas()
+        .map_or("-".to_string(), |(f, _)| num(f, 1));
+    let coher = run.printed.lines.iter().map(|l| l.coher);
+    let (lo, hi) = min_max(coher);
+    let coher = format!("{}-{}", num(lo, 3), num(hi, 3));
     let row = &run.row;
     format!(
-        "| {} ({}) | {} | {entry} | {root} | {band} | {peak} |\n",
+        "| {} ({}) | {} | {entry} | {root} | {band} | {xspect} | {amphas} | {coher} | {peak} |\n",
         row.case.name(),
         row.treatment,
         num(row.dynamic_n_cm, 1)
@@ -1028,9 +1056,7 @@ fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
          deflections'), and for Table 7's values the time-varying term `ZDENOM` drives DENOM \
          through zero at every excitation frequency from {} Hz up to {} Hz, where the response \
          is singular, and at none above (in closed form |A22 - B22/OMG^2| < |ZDENOM|'s \
-         amplitude up to {} Hz). That edge lies within {} Hz of {} Hz for every case: a \
-         candidate origin of the thesis's 'single resonant peak near 5 Hz', an artifact of a \
-         division by a vanishing parametric denominator, not a natural frequency of the model.",
+         amplitude up to {} Hz). That edge lies within {} Hz of {} Hz for every case. {}",
         range(zeros, 0),
         num(center, 0),
         num(THESIS_CONTINUOUS_NEGATIVE_N_CM, 0),
@@ -1038,6 +1064,38 @@ fn metres_sentence(inputs: &Inputs, runs: &[&OneeqRun]) -> String {
         range(tops.iter().copied(), 1),
         range(edges, 2),
         num(off, 1),
+        num(HEAD_BOBBING_FREQUENCY_HZ, 0),
+        origin_sentence(runs)
+    )
+}
+
+/// The "candidate origin of the 5 Hz peak" re-tested against what the program printed: where
+/// the largest printed quantities fall in the metres runs.
+fn origin_sentence(runs: &[&OneeqRun]) -> String {
+    let xs: Vec<f64> = runs
+        .iter()
+        .map(|r| r.printed.largest_xspect().unwrap().0)
+        .collect();
+    let am: Vec<f64> = runs
+        .iter()
+        .map(|r| r.printed.largest_amphas().unwrap().0)
+        .collect();
+    let near = |f: &f64| (f - HEAD_BOBBING_FREQUENCY_HZ).abs() <= NOT_AT_BOBBING_HZ;
+    claim(
+        !xs.iter().any(near) && !am.iter().any(near),
+        "no metres run prints its largest XSPECT or AMPHAS near 5 Hz",
+    );
+    format!(
+        "Whether that edge is the origin of the thesis's 'single resonant peak near 5 Hz' was \
+         re-tested against what the program printed (FTFREQ emulated, print loop as listed): in \
+         every metres run the largest printed |XSPECT(I+FCOUNT)| falls at FREQ = {} Hz and the \
+         largest AMPHAS(I) at {} Hz, none within {} Hz of {} Hz. So the explanation is **not \
+         supported** by the emulated output: what is supported is only that, entered in metres, \
+         the response is singular at every excitation frequency up to an edge near 5 Hz; the \
+         printed columns show no peak there.",
+        range(xs, 1),
+        range(am, 1),
+        num(NOT_AT_BOBBING_HZ, 1),
         num(HEAD_BOBBING_FREQUENCY_HZ, 0)
     )
 }
@@ -1092,20 +1150,48 @@ fn consistent_sentence(inputs: &Inputs, metres: &[&OneeqRun]) -> String {
     )
 }
 
-/// What the printed COHER is under the library's estimator, and why.
+/// What the printed COHER is under the emulated FTFREQ, against the periodogram option.
 fn coherence_sentence(runs: &[OneeqRun]) -> String {
     let deviation = runs
         .iter()
         .flat_map(|r| r.rows.iter().map(|x| (x.coherence - 1.0).abs()));
     let (_, deviation) = min_max(deviation);
-    claim(deviation < 1e-9, "the library's COHER is 1 in every row");
+    claim(
+        deviation < 1e-9,
+        "the periodogram's coherence is 1 in every row",
+    );
+    let coher: Vec<f64> = runs
+        .iter()
+        .flat_map(|r| r.printed.lines.iter().map(|l| l.coher))
+        .collect();
+    let ones = coher.iter().filter(|c| **c == 1.0).count();
+    let (lo, _) = min_max(coher.iter().copied());
+    claim(
+        lo < 0.5 && ones > 0 && ones < coher.len(),
+        "the emulated COHER is not identically 1",
+    );
+    let clamped = runs.iter().filter(|r| r.printed.response_ier == 68).count();
+    claim(
+        runs.iter().all(|r| {
+            let f = &r.printed.ftfreq;
+            f.ps_x.iter().chain(&f.ps_y).all(|p| *p > 0.0)
+        }),
+        "no power spectrum estimate is zero, so every COHER of 1 is a clamped estimate",
+    );
     format!(
-        "The printed COHER is 1 (within {}) in every row of every run here because the \
-         library's FTFREQ step is a single unsmoothed 100-sample periodogram, whose coherence \
-         |Sxy|^2/(Sxx Syy) is 1 by construction; FTFREQ itself smooths across frequency \
-         (docs/FTFREQ.md), which with so few degrees of freedom biases its coherence toward 1 \
-         rather than making it identically 1. Either way the printed COHER carried little \
-         information.",
+        "The printed COHER of the emulated FTFREQ is not identically 1: it ranges from {} to 1 \
+         over the {} printed lines of the {} runs, and is exactly 1 on {} of them, where FTFREQ \
+         clamped an estimate above 1 (IER = 68 in {} of the {} runs; no power spectrum estimate \
+         is zero). Only the periodogram option's \
+         coherence is 1 in every row (within {}), by construction for a single unsmoothed \
+         segment. With so few degrees of freedom the smoothed estimate carries little \
+         information either way.",
+        num(lo, 3),
+        coher.len(),
+        runs.len(),
+        ones,
+        clamped,
+        runs.len(),
         sci(deviation.max(f64::EPSILON), 0)
     )
 }

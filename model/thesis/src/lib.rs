@@ -10,6 +10,7 @@ pub mod case;
 pub mod combine;
 pub mod data;
 pub mod fit;
+pub mod ftfreq;
 pub mod helmet_study;
 pub mod oneeq;
 pub mod statics;

@@ -21,14 +21,20 @@
 //! * FTFREQ on `QUAD` alone, then on (`QUAD`, `QUAD2`) as a bivariate series: printed are the
 //!   frequency, the cross spectrum, amplitude, phase and coherence for `FCOUNT + 1` bins.
 //!
-//! The FTFREQ step here: one 100-sample segment (the program passes the whole record), mean
-//! removed, rectangular window, the cross periodogram `Sxy = conj(X) Y` and `H = Sxy / Sxx`.
-//! FTFREQ itself (see `docs/FTFREQ.md`, from its 1984 source) is a lag-window
-//! (Blackman-Tukey) estimate with `FCOUNT` lags and a 0.23/0.54/0.23 smoothing across
-//! frequency on the same 0.5 Hz grid; the periodogram used here differs in the smoothing (and so
-//! in COHER, identically 1 for a single unsmoothed segment), not in the grid. The findings about
-//! ONEEQ (where its response is singular) come from the time loop and do not depend on this
-//! step.
+//! Two spectral steps are offered, and only the first is what the program printed:
+//!
+//! * [`printed`]: FTFREQ emulated ([`crate::ftfreq`]: a lag-window (Blackman-Tukey) estimate
+//!   with `FCOUNT` lags and the 0.23/0.54/0.23 smoothing, `docs/FTFREQ.md`), called twice as the
+//!   listing calls it, and ONEEQ's print loops quantity for quantity: `PS(I)`, `FREQ(I)` after
+//!   the first call (FORMAT 240), then `FREQ(I)`, `XSPECT(I+FCOUNT)`, `AMPHAS(I)`, `PHASANG =
+//!   360 AMPHAS(I+FCOUNT)` and `COHER(I)` for I = 1..FCOUNT+1 (FORMAT 260), with the listing's
+//!   index `I+FCOUNT` (which reads the quadrature and the phase one line below `FREQ(I)`).
+//! * [`run`] (an option, **not what ONEEQ printed**): the cross periodogram of the whole record
+//!   as one mean-removed rectangular segment, `Sxy = conj(X) Y`, and the transfer estimate
+//!   `H = Sxy / Sxx` with its real and imaginary parts; its coherence is identically 1.
+//!
+//! The findings about ONEEQ's response (where it is singular) come from the time loop and do
+//! not depend on the spectral step.
 
 use std::fmt;
 
@@ -69,6 +75,8 @@ pub enum OneeqError {
     Input(String),
     /// The spectral step failed.
     Spectra(SpectraError),
+    /// The emulated FTFREQ refused its arguments.
+    Ftfreq(crate::ftfreq::FtfreqError),
 }
 
 impl fmt::Display for OneeqError {
@@ -76,6 +84,7 @@ impl fmt::Display for OneeqError {
         match self {
             OneeqError::Input(s) => write!(f, "invalid ONEEQ input: {s}"),
             OneeqError::Spectra(e) => write!(f, "{e}"),
+            OneeqError::Ftfreq(e) => write!(f, "{e}"),
         }
     }
 }
@@ -85,6 +94,7 @@ impl std::error::Error for OneeqError {
         match self {
             OneeqError::Input(_) => None,
             OneeqError::Spectra(e) => Some(e),
+            OneeqError::Ftfreq(e) => Some(e),
         }
     }
 }
@@ -106,10 +116,10 @@ pub struct OneeqTime {
     pub denominator_changes_sign: Vec<bool>,
 }
 
-/// One printed output line.
+/// One line of the periodogram option [`run`] (a transfer estimate; not what ONEEQ printed).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct OneeqRow {
-    /// `FREQ(I)`, Hz.
+    /// Bin frequency, Hz.
     pub frequency: f64,
     /// The transfer estimate `QUAD2 / QUAD` at this bin.
     pub transfer: Complex<f64>,
@@ -195,7 +205,116 @@ pub fn time_domain(inp: &OneeqInputs) -> Result<OneeqTime, OneeqError> {
     })
 }
 
-/// The whole program: the time loop, then the spectral step, giving `FCOUNT + 1` rows.
+/// One line ONEEQ.FOR printed after its second FTFREQ call (FORMAT 260), quantity for
+/// quantity: `FREQ(I)`, `XSPECT(I+FCOUNT)`, `AMPHAS(I)`, `PHASANG`, `COHER(I)`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PrintedLine {
+    /// `FREQ(I)`, Hz.
+    pub freq: f64,
+    /// `XSPECT(I+FCOUNT)`: the cospectrum at the Nyquist line for I = 1, the quadrature
+    /// spectrum of line I-1 (0.5 Hz below `FREQ(I)`) for I >= 2. The thesis's "imaginary
+    /// coefficient".
+    pub xspect: f64,
+    /// `AMPHAS(I)`: the cross amplitude at `FREQ(I)`.
+    pub amphas: f64,
+    /// `PHASANG = 360 AMPHAS(I+FCOUNT)`, less 360 above 180: the Nyquist amplitude times 360
+    /// for I = 1, the phase of line I-1 in degrees for I >= 2.
+    pub phasang: f64,
+    /// `COHER(I)`: the squared coherence at `FREQ(I)`.
+    pub coher: f64,
+}
+
+/// Everything ONEEQ.FOR printed in its frequency domain part.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OneeqPrinted {
+    /// `IER` of the first call (forcing alone).
+    pub forcing_ier: u32,
+    /// FORMAT 240 after the first call: `(I, PS(I), FREQ(I))`, I = 1..FCOUNT+1.
+    pub forcing: Vec<(usize, f64, f64)>,
+    /// `IER` of the second call (forcing and response).
+    pub response_ier: u32,
+    /// FORMAT 260 after the second call.
+    pub lines: Vec<PrintedLine>,
+    /// The second call's full output, for checks.
+    pub ftfreq: crate::ftfreq::Ftfreq,
+}
+
+impl OneeqPrinted {
+    /// The line (`FREQ(I)`, value) with the largest `|XSPECT(I+FCOUNT)|` (the printed
+    /// "imaginary" column), DC excluded.
+    pub fn largest_xspect(&self) -> Option<(f64, f64)> {
+        self.lines
+            .iter()
+            .filter(|l| l.freq > 0.0)
+            .max_by(|a, b| a.xspect.abs().total_cmp(&b.xspect.abs()))
+            .map(|l| (l.freq, l.xspect))
+    }
+
+    /// The line with the largest printed `AMPHAS(I)`, DC excluded.
+    pub fn largest_amphas(&self) -> Option<(f64, f64)> {
+        self.lines
+            .iter()
+            .filter(|l| l.freq > 0.0)
+            .max_by(|a, b| a.amphas.total_cmp(&b.amphas))
+            .map(|l| (l.freq, l.amphas))
+    }
+}
+
+/// ONEEQ's frequency domain part as listed: FTFREQ on `QUAD` (`IND(1) = 0`), then on `QUAD`
+/// and `QUAD2` (`IND(1) = 1`), `IND(2) = COUNT`, `IND(3) = 1`, `IND(4) = FCOUNT`,
+/// `XIND(1) = DELTA`, and the two print loops.
+pub fn printed(t: &OneeqTime, fcount: usize) -> Result<OneeqPrinted, OneeqError> {
+    let delta = t.time[1] - t.time[0];
+    let first =
+        crate::ftfreq::ftfreq(&t.force, &t.force, fcount, delta).map_err(OneeqError::Ftfreq)?;
+    let f =
+        crate::ftfreq::ftfreq(&t.force, &t.response, fcount, delta).map_err(OneeqError::Ftfreq)?;
+    let (xspect, amphas) = (f.xspect(), f.amphas());
+    // Fortran index I (1-based) is Rust index I - 1.
+    let lines = (1..=fcount + 1)
+        .map(|i| {
+            let mut phasang = amphas[i + fcount - 1] * 360.0;
+            if phasang > 180.0 {
+                phasang -= 360.0;
+            }
+            PrintedLine {
+                freq: f.freq[i - 1],
+                xspect: xspect[i + fcount - 1],
+                amphas: amphas[i - 1],
+                phasang,
+                coher: f.coher[i - 1],
+            }
+        })
+        .collect();
+    Ok(OneeqPrinted {
+        forcing_ier: first.ier,
+        forcing: (1..=fcount + 1)
+            .map(|i| (i, first.ps_x[i - 1], first.freq[i - 1]))
+            .collect(),
+        response_ier: f.ier,
+        lines,
+        ftfreq: f,
+    })
+}
+
+/// The program's FORMAT 255/260 table (`F10.4, 2X, G13.6` x 4; `G13.6` written as `{:13.6e}`).
+pub fn format_printed(p: &OneeqPrinted) -> String {
+    let mut s = format!(
+        " RESPONSE FUNCTION OUTPUT      IER = {:5}\n\n FREQ         XSPECT          AMPHAS          \
+         PHASEANG        COHER \n",
+        p.response_ier
+    );
+    for l in &p.lines {
+        s.push_str(&format!(
+            "{:10.4}  {:13.6e}  {:13.6e}  {:13.6e}  {:13.6e}\n",
+            l.freq, l.xspect, l.amphas, l.phasang, l.coher
+        ));
+    }
+    s
+}
+
+/// The periodogram option (**not what ONEEQ printed**): the time loop, then the whole record's
+/// cross periodogram and the transfer estimate `H = Sxy / Sxx`, giving `FCOUNT + 1` rows.
 pub fn run(inp: &OneeqInputs) -> Result<(OneeqTime, Vec<OneeqRow>), OneeqError> {
     let t = time_domain(inp)?;
     if !t.response.iter().all(|v| v.is_finite()) {
@@ -434,11 +553,12 @@ pub fn formula_resonance_hz(inp: &OneeqInputs) -> Option<f64> {
     (b22 > 0.0 && a22 > 0.0).then(|| (b22 / a22).sqrt() / (2.0 * ONEEQ_PI))
 }
 
-/// The program's printed output table (`FREQ`, real and imaginary part of the transfer, its
-/// amplitude, `PHASEANG` in degrees, `COHER`), fixed-width.
+/// The periodogram option's table (bin frequency, real and imaginary part of the transfer
+/// estimate, its amplitude, phase in degrees, coherence), fixed-width. This is a transfer
+/// estimate, not ONEEQ's output: that is [`format_printed`].
 pub fn format_table(rows: &[OneeqRow]) -> String {
     let mut s = String::from(
-        "      FREQ          REAL          IMAG     AMPLITUDE      PHASEANG         COHER\n",
+        "   FREQ Hz        Re H          Im H           |H|   arg H (deg)     coherence\n",
     );
     for r in rows {
         s.push_str(&format!(

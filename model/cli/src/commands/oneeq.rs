@@ -1,7 +1,7 @@
 //! `headneck oneeq`: the thesis's program ONEEQ.FOR for Table 7's rows, next to the consistent
 //! 1-DOF analysis.
 
-use thesis::oneeq::{format_table, Entry};
+use thesis::oneeq::{format_printed, format_table, Entry};
 use thesis::study::{oneeq_comparison, Inputs, OneeqComparison};
 use thesis::units::n_m_to_n_cm;
 
@@ -22,10 +22,12 @@ pub fn run(a: &OneeqArgs, inp: &Inputs) -> Result<String, CliError> {
         for c in &rows {
             let r = &c.run.row;
             full.push_str(&format!(
-                "\n{} ({}), BTHETH = {}:\n{}",
+                "\n{} ({}), BTHETH = {}: what ONEEQ printed (FTFREQ emulated)\n{}\n\
+                 periodogram option, a transfer estimate (not what ONEEQ printed):\n{}",
                 r.case.name(),
                 r.treatment,
                 r.dynamic_n_cm,
+                format_printed(&c.run.printed),
                 format_table(&c.run.rows)
             ));
         }
@@ -42,7 +44,8 @@ fn summary(rows: &[OneeqComparison]) -> Table {
         "BTHETH",
         "formula_resonance_hz",
         "denom_sign_change_hz",
-        "largest_im_at_hz",
+        "printed_largest_xspect_at_hz",
+        "periodogram_largest_im_at_hz",
         "consistent_stable",
         "consistent_threshold_N_cm",
     ]);
@@ -58,6 +61,10 @@ fn summary(rows: &[OneeqComparison]) -> Table {
             c.run
                 .sign_change_band()
                 .map_or("never".into(), |(x, y)| format!("{x:.1}-{y:.1}")),
+            c.run
+                .printed
+                .largest_xspect()
+                .map_or("-".into(), |(f, _)| num(f, 1)),
             c.run
                 .imaginary_peak()
                 .map_or("-".into(), |(f, _)| num(f, 1)),

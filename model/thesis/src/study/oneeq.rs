@@ -11,8 +11,8 @@ use crate::helmet_study::{
     modes_at, stability_threshold, ModalPoint, OperatingPointKind, StudyError,
 };
 use crate::oneeq::{
-    formula_resonance_hz, imaginary_peak, inputs_for, run, time_domain, Entry, OneeqError,
-    OneeqInputs, OneeqRow, OneeqTime, ONEEQ_FMAX, ONEEQ_GRAV, ONEEQ_PI,
+    formula_resonance_hz, imaginary_peak, inputs_for, printed, run, time_domain, Entry, OneeqError,
+    OneeqInputs, OneeqPrinted, OneeqRow, OneeqTime, ONEEQ_FMAX, ONEEQ_GRAV, ONEEQ_PI,
 };
 use crate::units::n_cm_to_n_m;
 
@@ -27,8 +27,10 @@ pub struct OneeqRun {
     pub inputs: OneeqInputs,
     /// The program's time-domain data.
     pub time: OneeqTime,
-    /// The program's printed output lines.
+    /// The periodogram option's transfer estimate (not what the program printed).
     pub rows: Vec<OneeqRow>,
+    /// What the program printed: FTFREQ emulated and its print loops.
+    pub printed: OneeqPrinted,
 }
 
 impl OneeqRun {
@@ -201,12 +203,14 @@ pub fn oneeq_run(inputs: &Inputs, row: &Table7Row, entry: Entry) -> Result<Oneeq
     let p = inputs.case_properties(row.case)?;
     let entered = inputs_for(&p, row.dynamic_n_cm, entry);
     let (time, rows) = run(&entered).map_err(StudyError::Oneeq)?;
+    let printed = printed(&time, entered.fcount).map_err(StudyError::Oneeq)?;
     Ok(OneeqRun {
         row: *row,
         entry,
         inputs: entered,
         time,
         rows,
+        printed,
     })
 }
 
