@@ -154,11 +154,14 @@ fn render() -> String {
         assumptions(&inputs.assumptions),
         combined(&inputs),
         statics(&inputs.assumptions),
+        table7_family(&inputs.assumptions),
+        ear_canal_bands(&inputs.assumptions),
         dynamics
             .iter()
             .map(|(m, d)| dynamics_table(*m, d))
             .collect(),
         dynamics_finding(&inputs, &dynamics),
+        neck_spring_curve(&inputs.assumptions),
         response(&responses),
         response_finding(&inputs, &responses, &dynamics),
         oneeq(&inputs),
@@ -1242,4 +1245,307 @@ fn readme_summary_quotes_the_document() {
             "README quotes `{q}`, which docs/CASE_STUDY.md does not compute"
         );
     }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Issue #11, items 4-6: Table 7's reading family, the ear-canal bands, the neck-spring curve.
+
+/// Table 7 against the documented family of readings (`thesis::statics::family`).
+fn table7_family(a: &Assumptions) -> String {
+    use thesis::statics::family::{all, table7_family_search};
+    let fits = table7_family_search(a).unwrap();
+    let finite = fits.iter().filter(|f| f.rms.is_finite()).count();
+    let mut s = format!(
+        "\n### Table 7: a family of readings searched\n\nEvery reading beta = m g d f(theta) x slip \
+         of the family `thesis::statics::family` was fitted to the six printed static values: \
+         mass (head, helmet, combined) x centre of gravity (head, helmet, combined) x pivot (P, \
+         the C7-T1 origin O, the assumed ear canal) x angle factor (sin(theta)/theta, \
+         sin(theta), cos(theta), 1) x unit slip (none, g left out, /100, x100), {} readings, \
+         {} of them positive for every row. The best, by RMS of ln(computed / printed):\n\n\
+         | reading | RMS | center | heavy | center | front | high | side |\n\
+         |---|---:|---:|---:|---:|---:|---:|---:|\n",
+        all().len(),
+        finite
+    );
+    s.push_str(&format!(
+        "| printed | - | {} |\n",
+        TABLE7
+            .iter()
+            .map(|r| num(r.static_n_cm, 1))
+            .collect::<Vec<_>>()
+            .join(" | ")
+    ));
+    for f in fits.iter().take(8) {
+        s.push_str(&format!(
+            "| {} | {} | {} |\n",
+            f.reading.describe(),
+            num(f.rms, 3),
+            f.values
+                .iter()
+                .map(|v| num(*v, 1))
+                .collect::<Vec<_>>()
+                .join(" | ")
+        ));
+    }
+    let best = &fits[0];
+    let helmet_only = fits
+        .iter()
+        .take_while(|f| f.reading.mass == thesis::statics::family::Mass::Helmet)
+        .count();
+    let within = |r: f64| fits.iter().filter(|f| f.rms < r).count();
+    claim(best.rms.is_finite(), "the search has a best reading");
+    let verdict = if best.rms < 0.05 {
+        format!(
+            "The best reading, {}, reproduces the printed values to an RMS of {} (about {}%).",
+            best.reading.describe(),
+            num(best.rms, 3),
+            num(100.0 * (best.rms.exp() - 1.0), 0)
+        )
+    } else {
+        format!(
+            "No reading of this family reproduces the printed values: the best, {}, is off by an \
+             RMS of {} in ln (a factor {} typical), {} readings are within ln 1.25 = 0.223 and {} \
+             within ln 2 = 0.693.",
+            best.reading.describe(),
+            num(best.rms, 3),
+            num(best.rms.exp(), 2),
+            within(1.25f64.ln()),
+            within(2f64.ln())
+        )
+    };
+    s.push_str(&format!(
+        "\n{verdict} The {helmet_only} best readings all take the helmet's mass alone, not the \
+         combined mass the stated condition names. This concludes only about the family searched; it depends on the ear-canal \
+         assumption through every CG except the helmet's own offset from the ear canal.\n"
+    ));
+    s
+}
+
+/// The assumptions with the ear canal moved by (dx, dz) cm.
+fn shifted(a: &Assumptions, dx: f64, dz: f64) -> Assumptions {
+    let mut b = *a;
+    b.ear_canal_cm[0] += dx;
+    b.ear_canal_cm[2] += dz;
+    b
+}
+
+/// The ear-canal placements of the bands: every (dx, dz) of -2..2 cm in 1 cm steps.
+fn placements() -> Vec<(f64, f64)> {
+    let steps = [-2.0, -1.0, 0.0, 1.0, 2.0];
+    steps
+        .iter()
+        .flat_map(|dx| steps.iter().map(move |dz| (*dx, *dz)))
+        .collect()
+}
+
+/// Key figures as bands over the ear-canal placements, and the default checked against
+/// Section V's qualitative statements.
+fn ear_canal_bands(a: &Assumptions) -> String {
+    use thesis::case::properties;
+    use thesis::helmet_study::{beta_for_frequency, stability_threshold};
+    let places = placements();
+    // (case, figure) -> values over placements.
+    let mut bands: Vec<(HelmetCase, [Vec<f64>; 5])> = HelmetCase::ALL
+        .iter()
+        .map(|c| (*c, Default::default()))
+        .collect();
+    let mut section_v = Vec::new();
+    for &(dx, dz) in &places {
+        let b = shifted(a, dx, dz);
+        let mut at = std::collections::HashMap::new();
+        for (c, figs) in bands.iter_mut() {
+            let p = properties(*c, &b).unwrap();
+            figs[0].push(m_to_cm(p.len_h));
+            figs[1].push(p.theta_h0.to_degrees());
+            figs[2].push(Reading::Stated.beta_n_cm(&p, b.gravity));
+            figs[3].push(n_m_to_n_cm(
+                stability_threshold(&p, ModelKind::OneDof, &b).unwrap(),
+            ));
+            figs[4].push(n_m_to_n_cm(
+                beta_for_frequency(&p, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &b)
+                    .unwrap()
+                    .beta,
+            ));
+            at.insert(*c, p);
+        }
+        let (center, heavy) = (&at[&HelmetCase::Center], &at[&HelmetCase::Heavy]);
+        section_v.push((
+            (dx, dz),
+            heavy.len_h < center.len_h,
+            heavy.theta_h0 > center.theta_h0,
+            heavy.theta_h0 > 0.0,
+        ));
+    }
+    let mut s = format!(
+        "\n## The ear-canal assumption as a band\n\nThe helmet's CG and inertias are given about \
+         the ear canal, whose place on the head the thesis does not state. Each figure below is \
+         the range over {} placements: the default ({}, {}, {}) cm moved by dx, dz = -2, -1, 0, \
+         1, 2 cm (forward, up). Default value first, band after.\n\n\
+         | helmet | L_H cm | theta_H0 deg | stated static N cm/rad | 1-DOF threshold N cm/rad | \
+         4-DOF beta for 5 Hz N cm/rad |\n|---|---|---|---|---|---|\n",
+        places.len(),
+        num(a.ear_canal_cm[0], 1),
+        num(a.ear_canal_cm[1], 1),
+        num(a.ear_canal_cm[2], 1)
+    );
+    let default = places.iter().position(|p| *p == (0.0, 0.0)).unwrap();
+    for (c, figs) in &bands {
+        let cells: Vec<String> = figs
+            .iter()
+            .zip([3, 2, 1, 1, 1])
+            .map(|(v, d)| {
+                let (lo, hi) = min_max(v.iter().copied());
+                format!("{} ({} to {})", num(v[default], d), num(lo, d), num(hi, d))
+            })
+            .collect();
+        s.push_str(&format!("| {} | {} |\n", c.name(), cells.join(" | ")));
+    }
+    let all_three: Vec<(f64, f64)> = section_v
+        .iter()
+        .filter(|(_, l, t, pos)| *l && *t && *pos)
+        .map(|(p, ..)| *p)
+        .collect();
+    let (_, dl, dt, dpos) = section_v[default];
+    claim(
+        dl && !dt && !dpos,
+        "the default: heavy L_H shorter, theta_H0 smaller and negative",
+    );
+    let list: Vec<String> = all_three
+        .iter()
+        .map(|(dx, dz)| format!("({}, {})", signed(*dx), signed(*dz)))
+        .collect();
+    s.push_str(&format!(
+        "\n**Check against Section V.** Section V says the heavier helmet reduces L_H and \
+         increases theta_H0. Under the default placement the heavy helmet reduces L_H \
+         ({} against {} cm) but its theta_H0 is {} deg against the center helmet's {} deg: \
+         negative, its CG behind the pivot, the opposite of the statement. **This flags the \
+         default.** Of the {} placements, {} give all three (heavy L_H shorter, theta_H0 larger, \
+         and positive): {}. The default is kept, so that the other documents stay comparable; \
+         choosing among these would rest on Section V's words alone, and the bands above show \
+         what each figure does over the whole range. Not checked here: Section V's 'model \
+         frequency rises slightly with mass' and 'front and side more sensitive', and the \
+         frequency-response peak as a band.\n",
+        num(bands[4].1[0][default], 3),
+        num(bands[0].1[0][default], 3),
+        num(bands[4].1[1][default], 2),
+        num(bands[0].1[1][default], 2),
+        places.len(),
+        all_three.len(),
+        if list.is_empty() {
+            "none".to_string()
+        } else {
+            and_list(&list)
+        }
+    ));
+    s
+}
+
+/// The 4-DOF spring for a 5 Hz mode against the assumed neck spring, and the side helmet.
+fn neck_spring_curve(a: &Assumptions) -> String {
+    use thesis::case::properties;
+    use thesis::helmet_study::beta_for_frequency;
+    let neck = [5.0, 7.5, 10.0, 15.0, 20.0, 30.0, 40.0, 60.0, 80.0];
+    let mut s = String::from(
+        "\n## The 4-DOF spring for 5 Hz against the assumed neck spring\n\nbeta_thetaH (N cm/rad) \
+         that puts the 4-DOF head-bobbing mode at 5 Hz, per assumed beta_thetaN (N m/rad; the \
+         default is 20):\n\n| beta_thetaN |",
+    );
+    for c in HelmetCase::ALL {
+        s.push_str(&format!(" {} |", c.name()));
+    }
+    s.push_str("\n|---:|");
+    s.push_str(&"---:|".repeat(HelmetCase::ALL.len()));
+    s.push('\n');
+    let mut side_ratio = Vec::new();
+    for bn in neck {
+        let mut b = *a;
+        b.beta_theta_n = bn;
+        s.push_str(&format!("| {bn} |"));
+        let mut row = Vec::new();
+        for c in HelmetCase::ALL {
+            let p = properties(c, &b).unwrap();
+            let v = beta_for_frequency(&p, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &b)
+                .map(|m| n_m_to_n_cm(m.beta));
+            s.push_str(&match &v {
+                Ok(v) => format!(" {} |", num(*v, 1)),
+                Err(e) if e.to_string().contains("stabilizes") => " none (a) |".to_string(),
+                Err(e) if e.to_string().contains("above") => " none (b) |".to_string(),
+                Err(e) if e.to_string().contains("jumps") => " none (c) |".to_string(),
+                Err(e) => panic!("{c:?} at beta_thetaN = {bn}: {e}"),
+            });
+            row.push(v.ok());
+        }
+        if let (Some(center), Some(side)) = (row[0], row[3]) {
+            side_ratio.push(side / center);
+        }
+        s.push('\n');
+    }
+    s.push_str(
+        "\n(a) no beta_thetaH stabilizes the operating point: the neck spring is too weak \
+         for the neck to carry the head. (b) the head-bobbing mode is above 5 Hz already at the \
+         stability threshold: a stiff neck leaves no beta_thetaH for 5 Hz. (c) the head-bobbing mode \
+         changes identity with another mode before it reaches 5 Hz. So the figure exists \
+         only for a window of neck springs, and within it falls as the neck stiffens.\n",
+    );
+    // The side helmet's outlier: its CG is off the mid-sagittal plane, so the spherical
+    // coordinates put phi_H0 near 83 deg and theta_H moves the CG mostly sideways.
+    let p = properties(HelmetCase::Side, a).unwrap();
+    let fore_aft = p.phi_h0.cos();
+    let sideways = p.phi_h0.sin();
+    let side = n_m_to_n_cm(
+        beta_for_frequency(&p, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, a)
+            .unwrap()
+            .beta,
+    );
+    let mut planar = p;
+    planar.phi_h0 = 0.0;
+    let planar_beta = n_m_to_n_cm(
+        beta_for_frequency(&planar, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, a)
+            .unwrap()
+            .beta,
+    );
+    let six = n_m_to_n_cm(
+        beta_for_frequency(&p, ModelKind::SixDof, HEAD_BOBBING_FREQUENCY_HZ, a)
+            .unwrap()
+            .beta,
+    );
+    let others: Vec<f64> = [HelmetCase::Center, HelmetCase::Front]
+        .iter()
+        .map(|c| {
+            let q = properties(*c, a).unwrap();
+            n_m_to_n_cm(
+                beta_for_frequency(&q, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, a)
+                    .unwrap()
+                    .beta,
+            )
+        })
+        .collect();
+    let (lo, hi) = min_max(others.iter().copied());
+    claim(
+        side > 1.5 * hi && (planar_beta - hi).abs() < 0.2 * hi && (six - hi).abs() < 0.2 * hi,
+        "the side outlier disappears with phi_H0 = 0 and in the 6-DOF model",
+    );
+    s.push_str(&format!(
+        "\nThe side helmet's outlier ({} N cm/rad in the 4-DOF model against {}-{} for the \
+         center and front helmets, {} in the 6-DOF model) comes from the spherical coordinates: \
+         its CG is {} cm to the side, so phi_H0 = {} deg and the theta_H coordinate moves the CG \
+         along (cos theta cos phi, cos theta sin phi, -sin theta): fore-aft by cos phi_H0 = {} \
+         and sideways by sin phi_H0 = {} of its travel. beta_thetaH then mostly resists lateral \
+         motion, and a much larger value is needed to place the nodding mode at 5 Hz. With \
+         phi_H0 set to 0 (everything else equal) the 4-DOF value is {} N cm/rad; the 6-DOF \
+         model, whose lateral angle is a separate coordinate, needs {}. Over the neck springs \
+         above the side/center ratio is {}.\n\n",
+        num(side, 1),
+        num(lo, 1),
+        num(hi, 1),
+        num(six, 1),
+        num(m_to_cm(p.head_helmet.cg.y - p.pivot.y), 2),
+        num(p.phi_h0.to_degrees(), 1),
+        num(fore_aft, 3),
+        num(sideways, 3),
+        num(planar_beta, 1),
+        num(six, 1),
+        range(side_ratio.iter().copied(), 2)
+    ));
+    s
 }

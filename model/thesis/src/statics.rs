@@ -263,3 +263,256 @@ mod tests {
         assert!(reading_error(&rows, Reading::Stated).is_finite());
     }
 }
+
+/// The documented family of readings of Table 7's "calculated static values" searched by
+/// [`table7_family_search`] (issue #11, item 4): `beta = m g d f(theta) * slip`, with `d` the
+/// distance from a pivot to a centre of gravity and `theta` the angle of that line from the
+/// vertical.
+pub mod family {
+    use super::*;
+    use nalgebra::Vector3;
+
+    /// Which mass.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Mass {
+        /// The head alone (Table 5).
+        Head,
+        /// The helmet alone (Table 6).
+        Helmet,
+        /// Head and helmet combined.
+        Combined,
+    }
+
+    /// Which pivot the length is measured from.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Pivot {
+        /// The head pivot P (atlanto-occipital joint).
+        HeadPivot,
+        /// The C7-T1 origin O.
+        C7T1,
+        /// Table 6's ear-canal reference point (assumed, [`Assumptions::ear_canal_cm`]).
+        EarCanal,
+    }
+
+    /// The angle factor.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Angle {
+        /// `sin(theta) / theta`: the stated condition `beta theta = m g d sin theta`.
+        SinOverAngle,
+        /// `sin(theta)`: the static torque as the constant.
+        Sin,
+        /// `cos(theta)`: the gravitational stiffness `m g d cos theta`.
+        Cos,
+        /// 1: `m g d`.
+        One,
+    }
+
+    /// A unit slip, as a factor on the N·cm/rad value.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub enum Slip {
+        /// None.
+        None,
+        /// `g` left out (a kgf·cm value read as N·cm): factor `1/g`.
+        NoGravity,
+        /// A factor 1/100: a value in N·m/rad printed as if in N·cm/rad (or a length in cm
+        /// entered where m was meant, and the other way round in the result).
+        MetreAsCentimetre,
+        /// A factor 100: a length in cm used where m was meant.
+        CentimetreAsMetre,
+    }
+
+    /// One reading of the family.
+    #[derive(Debug, Clone, Copy, PartialEq, Eq)]
+    pub struct FamilyReading {
+        /// Which mass.
+        pub mass: Mass,
+        /// To which centre of gravity.
+        pub cg: Mass,
+        /// From which pivot.
+        pub pivot: Pivot,
+        /// Angle factor.
+        pub angle: Angle,
+        /// Unit slip.
+        pub slip: Slip,
+    }
+
+    /// Every reading of the family: 3 masses x 3 centres of gravity x 3 pivots x 4 angle
+    /// factors x 4 unit slips = 432.
+    pub fn all() -> Vec<FamilyReading> {
+        use Angle::*;
+        use Mass::*;
+        let masses = [Head, Helmet, Combined];
+        let pivots = [Pivot::HeadPivot, Pivot::C7T1, Pivot::EarCanal];
+        let angles = [SinOverAngle, Sin, Cos, One];
+        let slips = [
+            Slip::None,
+            Slip::NoGravity,
+            Slip::MetreAsCentimetre,
+            Slip::CentimetreAsMetre,
+        ];
+        let mut out = Vec::new();
+        for mass in masses {
+            for cg in masses {
+                for pivot in pivots {
+                    for angle in angles {
+                        for slip in slips {
+                            out.push(FamilyReading {
+                                mass,
+                                cg,
+                                pivot,
+                                angle,
+                                slip,
+                            });
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    fn body(p: &CaseProperties, m: Mass) -> &crate::combine::RigidBody {
+        match m {
+            Mass::Head => &p.head,
+            Mass::Helmet => &p.helmet,
+            Mass::Combined => &p.head_helmet,
+        }
+    }
+
+    impl FamilyReading {
+        /// Short description, e.g. `m_combined g |P->CG_combined| sin/theta`.
+        pub fn describe(&self) -> String {
+            let name = |m: Mass| match m {
+                Mass::Head => "head",
+                Mass::Helmet => "helmet",
+                Mass::Combined => "combined",
+            };
+            let pivot = match self.pivot {
+                Pivot::HeadPivot => "P",
+                Pivot::C7T1 => "O",
+                Pivot::EarCanal => "ear canal",
+            };
+            let angle = match self.angle {
+                Angle::SinOverAngle => " sin(theta)/theta",
+                Angle::Sin => " sin(theta)",
+                Angle::Cos => " cos(theta)",
+                Angle::One => "",
+            };
+            let slip = match self.slip {
+                Slip::None => "",
+                Slip::NoGravity => ", g left out",
+                Slip::MetreAsCentimetre => ", /100",
+                Slip::CentimetreAsMetre => ", x100",
+            };
+            format!(
+                "m_{} g d(|{pivot} -> CG {}|){angle}{slip}",
+                name(self.mass),
+                name(self.cg)
+            )
+        }
+
+        /// The value for a case, N·cm/rad.
+        pub fn beta_n_cm(&self, p: &CaseProperties, a: &Assumptions) -> f64 {
+            let g = a.gravity;
+            let from = match self.pivot {
+                Pivot::HeadPivot => p.pivot,
+                Pivot::C7T1 => Vector3::zeros(),
+                Pivot::EarCanal => Vector3::from(a.ear_canal_cm.map(crate::units::cm_to_m)),
+            };
+            let d = body(p, self.cg).cg - from;
+            let len = d.norm();
+            let horizontal = (d.x * d.x + d.y * d.y).sqrt() * if d.x < 0.0 { -1.0 } else { 1.0 };
+            let theta = horizontal.atan2(d.z);
+            let f = match self.angle {
+                Angle::SinOverAngle => {
+                    if theta == 0.0 {
+                        1.0
+                    } else {
+                        theta.sin() / theta
+                    }
+                }
+                Angle::Sin => theta.sin(),
+                Angle::Cos => theta.cos(),
+                Angle::One => 1.0,
+            };
+            let slip = match self.slip {
+                Slip::None => 1.0,
+                Slip::NoGravity => 1.0 / g,
+                Slip::MetreAsCentimetre => 0.01,
+                Slip::CentimetreAsMetre => 100.0,
+            };
+            n_m_to_n_cm(body(p, self.mass).mass * g * len * f) * slip
+        }
+    }
+
+    /// One reading's fit to Table 7's six printed static values.
+    #[derive(Debug, Clone, PartialEq)]
+    pub struct FamilyFit {
+        /// The reading.
+        pub reading: FamilyReading,
+        /// RMS of `ln(computed / printed)` over the six rows (infinite if a value is not
+        /// positive).
+        pub rms: f64,
+        /// The computed values, N·cm/rad, in Table 7's order.
+        pub values: Vec<f64>,
+    }
+
+    /// Every reading of [`all`] fitted to Table 7, best first.
+    pub fn table7_family_search(a: &Assumptions) -> Result<Vec<FamilyFit>, StaticsError> {
+        let props: Vec<CaseProperties> = TABLE7
+            .iter()
+            .map(|r| properties(r.case, a).map_err(StaticsError::Properties))
+            .collect::<Result<_, _>>()?;
+        let mut fits: Vec<FamilyFit> = all()
+            .into_iter()
+            .map(|reading| {
+                let values: Vec<f64> = props.iter().map(|p| reading.beta_n_cm(p, a)).collect();
+                let rms = if values.iter().all(|v| *v > 0.0 && v.is_finite()) {
+                    let s: f64 = values
+                        .iter()
+                        .zip(&TABLE7)
+                        .map(|(v, r)| (v / r.static_n_cm).ln().powi(2))
+                        .sum();
+                    (s / values.len() as f64).sqrt()
+                } else {
+                    f64::INFINITY
+                };
+                FamilyFit {
+                    reading,
+                    rms,
+                    values,
+                }
+            })
+            .collect();
+        fits.sort_by(|x, y| x.rms.total_cmp(&y.rms));
+        Ok(fits)
+    }
+
+    #[cfg(test)]
+    mod tests {
+        use super::*;
+
+        #[test]
+        fn the_family_contains_the_stated_condition_and_the_search_ranks_it() {
+            let a = Assumptions::default();
+            let stated = FamilyReading {
+                mass: Mass::Combined,
+                cg: Mass::Combined,
+                pivot: Pivot::HeadPivot,
+                angle: Angle::SinOverAngle,
+                slip: Slip::None,
+            };
+            assert_eq!(all().len(), 432);
+            let p = properties(HelmetCase::Front, &a).unwrap();
+            let v = stated.beta_n_cm(&p, &a);
+            let expected = Reading::Stated.beta_n_cm(&p, a.gravity);
+            assert!((v - expected).abs() < 1e-9 * expected, "{v} vs {expected}");
+            let fits = table7_family_search(&a).unwrap();
+            assert_eq!(fits.len(), 432);
+            assert!(fits.windows(2).all(|w| w[0].rms <= w[1].rms));
+            let rows = table7(&a).unwrap();
+            let own = fits.iter().find(|f| f.reading == stated).unwrap();
+            assert!((own.rms - reading_error(&rows, Reading::Stated)).abs() < 1e-9);
+        }
+    }
+}
