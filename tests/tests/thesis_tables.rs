@@ -672,6 +672,56 @@ fn every_difference_is_classified_and_the_errata_are_current() {
     );
 }
 
+/// The README's summary of the errata quotes counts of the generated document: every "N of M"
+/// and every other number it quotes must be in docs/ERRATA.md.
+#[test]
+fn readme_errata_summary_quotes_the_document() {
+    let readme = std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../README.md"))
+        .expect("README.md is readable");
+    let start = readme
+        .find("## The thesis's tables, checked term by term")
+        .expect("the README has the tables section");
+    let end = start
+        + readme[start..]
+            .find("## The analyses")
+            .expect("next section");
+    let summary = &readme[readme[start..end].find("In short:").unwrap() + start..end];
+    let errata =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../docs/ERRATA.md")).unwrap();
+    let words: Vec<&str> = summary
+        .split(|c: char| !c.is_ascii_alphanumeric())
+        .filter(|w| !w.is_empty())
+        .collect();
+    let mut checked = 0;
+    for (i, w) in words.iter().enumerate() {
+        if !w.chars().all(|c| c.is_ascii_digit()) {
+            continue;
+        }
+        let phrase = if words.get(i + 1) == Some(&"of") {
+            format!("{w} of {}", words[i + 2])
+        } else {
+            w.to_string()
+        };
+        // A bare number must be a whole word of the document; "N of M" a phrase of it.
+        let found = if phrase.contains(" of ") {
+            errata.contains(&phrase)
+        } else {
+            errata
+                .split(|c: char| !c.is_ascii_alphanumeric())
+                .any(|t| t == phrase)
+        };
+        assert!(
+            found,
+            "README quotes `{phrase}`, which docs/ERRATA.md does not say"
+        );
+        checked += 1;
+    }
+    assert!(
+        checked >= 8,
+        "the scan found the summary's numbers ({checked})"
+    );
+}
+
 // ---------------------------------------------------------------------------------------------
 // Section III's equation against the reduction of the derivation (issue #11, item 3).
 
