@@ -1345,13 +1345,18 @@ fn ear_canal_bands(a: &Assumptions) -> String {
     use thesis::helmet_study::{beta_for_frequency, stability_threshold};
     let places = placements();
     // (case, figure) -> values over placements.
-    let mut bands: Vec<(HelmetCase, [Vec<f64>; 5])> = HelmetCase::ALL
+    let grid = linear_grid(RESPONSE_BAND_HZ.0, RESPONSE_BAND_HZ.1, GRID_POINTS);
+    let mut bands: Vec<(HelmetCase, [Vec<f64>; 6])> = HelmetCase::ALL
         .iter()
         .map(|c| (*c, Default::default()))
         .collect();
     let mut section_v = Vec::new();
     for &(dx, dz) in &places {
         let b = shifted(a, dx, dz);
+        let shifted_inputs = Inputs {
+            assumptions: b,
+            ..Inputs::default()
+        };
         let mut at = std::collections::HashMap::new();
         for (c, figs) in bands.iter_mut() {
             let p = properties(*c, &b).unwrap();
@@ -1366,6 +1371,17 @@ fn ear_canal_bands(a: &Assumptions) -> String {
                     .unwrap()
                     .beta,
             ));
+            let r = case_response(
+                &shifted_inputs,
+                *c,
+                ModelKind::FourDof,
+                HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ),
+                THESIS_MODAL_DAMPING_RATIO,
+                Axis::Z,
+                &grid,
+            )
+            .unwrap();
+            figs[5].push(r.head_flexion_peak().unwrap().frequency_hz);
             at.insert(*c, p);
         }
         let (center, heavy) = (&at[&HelmetCase::Center], &at[&HelmetCase::Heavy]);
@@ -1382,7 +1398,8 @@ fn ear_canal_bands(a: &Assumptions) -> String {
          the range over {} placements: the default ({}, {}, {}) cm moved by dx, dz = -2, -1, 0, \
          1, 2 cm (forward, up). Default value first, band after.\n\n\
          | helmet | L_H cm | theta_H0 deg | stated static N cm/rad | 1-DOF threshold N cm/rad | \
-         4-DOF beta for 5 Hz N cm/rad |\n|---|---|---|---|---|---|\n",
+         4-DOF beta for 5 Hz N cm/rad | 4-DOF theta_H/z'' peak Hz (19% damping) |\n\
+         |---|---|---|---|---|---|---|\n",
         places.len(),
         num(a.ear_canal_cm[0], 1),
         num(a.ear_canal_cm[1], 1),
@@ -1392,7 +1409,7 @@ fn ear_canal_bands(a: &Assumptions) -> String {
     for (c, figs) in &bands {
         let cells: Vec<String> = figs
             .iter()
-            .zip([3, 2, 1, 1, 1])
+            .zip([3, 2, 1, 1, 1, 2])
             .map(|(v, d)| {
                 let (lo, hi) = min_max(v.iter().copied());
                 format!("{} ({} to {})", num(v[default], d), num(lo, d), num(hi, d))
@@ -1422,9 +1439,8 @@ fn ear_canal_bands(a: &Assumptions) -> String {
          default.** Of the {} placements, {} give all three (heavy L_H shorter, theta_H0 larger, \
          and positive): {}. The default is kept, so that the other documents stay comparable; \
          choosing among these would rest on Section V's words alone, and the bands above show \
-         what each figure does over the whole range. Not checked here: Section V's 'model \
-         frequency rises slightly with mass' and 'front and side more sensitive', and the \
-         frequency-response peak as a band.\n",
+         what each figure does over the whole range. Section V's 'model frequency rises slightly \
+         with mass' and 'front and side more sensitive' are tested in docs/CLAIMS.md (V1b, V2).\n",
         num(bands[4].1[0][default], 3),
         num(bands[0].1[0][default], 3),
         num(bands[4].1[1][default], 2),

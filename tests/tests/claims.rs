@@ -6,10 +6,12 @@
 
 use thesis::case::{properties, Assumptions};
 use thesis::data::{HelmetCase, CENTER_OF_GRAVITY_EFFECTS, MASS_EFFECTS, TABLE7};
-use thesis::helmet_study::{beta_for_frequency, stability_threshold};
+use thesis::helmet_study::{beta_for_frequency, modes_at, stability_threshold, OperatingPointKind};
 use thesis::oneeq::Entry;
 use thesis::statics::family::table7_family_search;
-use thesis::study::{oneeq_runs, Inputs, ModelKind, OneeqRun, HEAD_BOBBING_FREQUENCY_HZ};
+use thesis::study::{
+    oneeq_run, oneeq_runs, Inputs, ModelKind, OneeqRun, HEAD_BOBBING_FREQUENCY_HZ,
+};
 use thesis::units::n_m_to_n_cm;
 
 /// The statuses a claim can have.
@@ -380,14 +382,14 @@ fn ledger() -> Vec<Claim> {
     let c = props(HelmetCase::Center);
     assert!(h.len_h < c.len_h && h.theta_h0 < c.theta_h0);
     out.push(Claim {
-        id: "V1",
+        id: "V1a",
         source: "Section V (lines 596-598)",
-        claim: "the heavier helmet reduces L_H and increases theta_H0, which raises the model frequency slightly",
+        claim: "the heavier helmet reduces L_H and increases theta_H0",
         status: "not reproduced",
         evidence: format!(
             "under the default ear-canal placement L_H falls ({:.3} to {:.3} cm) but theta_H0 \
              also falls ({:.2} to {:.2} deg, negative); {agree} of {placements} placements within \
-             2 cm give both (and a positive theta_H0). The frequency statement is not yet tested",
+             2 cm give both (and a positive theta_H0)",
             c.len_h * 100.0,
             h.len_h * 100.0,
             c.theta_h0.to_degrees(),
@@ -396,13 +398,83 @@ fn ledger() -> Vec<Claim> {
         test: "case_study::case_study_document_is_current",
         anchors: vec![("CASE_STUDY.md", "**This flags the default.**")],
     });
+    // V1b: at a fixed spring, does the heavier helmet's head-bobbing frequency rise?
+    let beta_c = beta_for_frequency(&c, ModelKind::FourDof, HEAD_BOBBING_FREQUENCY_HZ, &a)
+        .unwrap()
+        .beta;
+    let heavy_f = modes_at(
+        &h,
+        ModelKind::FourDof,
+        OperatingPointKind::Geometric,
+        beta_c,
+        &a,
+    )
+    .unwrap()
+    .bobbing
+    .unwrap()
+    .1;
+    out.push(Claim {
+        id: "V1b",
+        source: "Section V (lines 590-598)",
+        claim: "at the same spring the model's resonant frequency rises slightly as the mass increases",
+        status: if heavy_f > HEAD_BOBBING_FREQUENCY_HZ { "reproduced" } else { "not reproduced" },
+        evidence: format!(
+            "with the 4-DOF spring that puts the center helmet's head bobbing at 5 Hz ({} N cm/rad), \
+             the heavy helmet's is at {} Hz (Table 7's own 150 N cm/rad is unstable in every \
+             consistent model, A3)",
+            num(n_m_to_n_cm(beta_c), 1),
+            num(heavy_f, 2)
+        ),
+        test: "claims::claims_ledger_is_current",
+        anchors: vec![],
+    });
+    // V2: sensitivity of what ONEEQ printed to the spring, per CG case, entered in metres.
+    let change = |case: HelmetCase, delta: f64| -> f64 {
+        let row = *TABLE7
+            .iter()
+            .find(|r| r.case == case && r.treatment == CENTER_OF_GRAVITY_EFFECTS)
+            .unwrap();
+        let at = |b: f64| {
+            let mut r = row;
+            r.dynamic_n_cm = b;
+            let run = oneeq_run(&inputs, &r, Entry::Metres).unwrap();
+            run.printed
+                .lines
+                .iter()
+                .map(|l| l.xspect)
+                .collect::<Vec<f64>>()
+        };
+        let (x0, x1) = (at(row.dynamic_n_cm), at(row.dynamic_n_cm + delta));
+        let norm = |v: &[f64]| v.iter().map(|x| x * x).sum::<f64>().sqrt();
+        let d: Vec<f64> = x0.iter().zip(&x1).map(|(p, q)| q - p).collect();
+        norm(&d) / norm(&x0)
+    };
+    let sensitive: Vec<f64> = [HelmetCase::Front, HelmetCase::Side]
+        .iter()
+        .map(|c| change(*c, 0.2))
+        .collect();
+    let stable: Vec<f64> = [HelmetCase::Center, HelmetCase::High]
+        .iter()
+        .map(|c| change(*c, 2.0))
+        .collect();
+    let (s_lo, st_hi) = (
+        sensitive.iter().copied().fold(f64::INFINITY, f64::min),
+        stable.iter().copied().fold(0.0, f64::max),
+    );
     out.push(Claim {
         id: "V2",
         source: "Section V (line 608)",
-        claim: "the front and side cases are much more sensitive: changes of 0.2 N cm/rad cause radical changes",
-        status: "not yet tested",
-        evidence: "no analysis of the sensitivity of ONEEQ's printed output to BTHETH yet".into(),
-        test: "-",
+        claim: "front and side loading are much more sensitive: 0.2 N cm/rad changes the solution radically, where center and top stand 2 N cm/rad",
+        status: if s_lo > st_hi { "reproduced" } else { "not reproduced" },
+        evidence: format!(
+            "relative change of ONEEQ's printed XSPECT column (entered in metres, FTFREQ \
+             emulated) for +0.2 N cm/rad: front {}, side {}; for +2 N cm/rad: center {}, top {}",
+            num(sensitive[0], 3),
+            num(sensitive[1], 3),
+            num(stable[0], 3),
+            num(stable[1], 3)
+        ),
+        test: "claims::claims_ledger_is_current",
         anchors: vec![],
     });
     let side_cg = TABLE7
