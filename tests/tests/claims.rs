@@ -468,7 +468,8 @@ fn ledger() -> Vec<Claim> {
         status: if s_lo > st_hi { "reproduced" } else { "not reproduced" },
         evidence: format!(
             "relative change of ONEEQ's printed XSPECT column (entered in metres, FTFREQ \
-             emulated) for +0.2 N cm/rad: front {}, side {}; for +2 N cm/rad: center {}, top {}",
+             emulated) for +0.2 N cm/rad: front {}, side {}; for +2 N cm/rad: center {}, top {}. This depends on the metres entry, the \
+             only one with a singular band; there every case changes radically",
             num(sensitive[0], 3),
             num(sensitive[1], 3),
             num(stable[0], 3),
