@@ -18,9 +18,20 @@
 //!
 //! `PS` is a one-sided density per unit angular frequency (its trapezoidal integral over
 //! `w` from 0 to pi/Delta is the variance), as in the routine.
+//!
+//! Checked against the routine's source (the November 1984 revision, `docs/FTFREQ.md`): the
+//! same covariance divisors and indexing, `PI = 3.141593` as in its DATA statement, the phase as
+//! its `ATAN` with the quadrant fix (0.25 or 0.75 where the cospectrum is 0), and `IER = 67`
+//! taking precedence over 68. It computes in double precision where the routine mixes single
+//! and double, so the numbers agree to single precision, not bit for bit.
 
-use std::f64::consts::PI;
 use std::fmt;
+
+/// `PI = 3.141593`, the routine's DATA statement.
+// The routine's rounded pi, reproduced on purpose.
+#[allow(clippy::approx_constant)]
+pub const FTFREQ_PI: f64 = 3.141593;
+const PI: f64 = FTFREQ_PI;
 
 /// Why FTFREQ would stop (its terminal errors 129 and 130) or the data are unusable.
 #[derive(Debug, Clone, PartialEq)]
@@ -72,7 +83,7 @@ pub struct Ftfreq {
     /// `COHER`: the squared coherence.
     pub coher: Vec<f64>,
     /// `IER`: 0, or the warnings 67 (a PS was not positive) and 68 (a coherence above 1 was
-    /// clamped); the larger when both occur.
+    /// clamped); 67 when both occur, as in the routine.
     pub ier: u32,
 }
 
@@ -160,7 +171,7 @@ pub fn ftfreq(x: &[f64], y: &[f64], m: usize, delta: f64) -> Result<Ftfreq, Ftfr
                 if p > 0.0 {
                     p
                 } else {
-                    *ier = (*ier).max(67);
+                    *ier = 67;
                     0.0
                 }
             })
@@ -201,11 +212,20 @@ pub fn ftfreq(x: &[f64], y: &[f64], m: usize, delta: f64) -> Result<Ftfreq, Ftfr
         .zip(&quadrature)
         .map(|(c, q)| c.hypot(*q))
         .collect();
+    // The routine: ATAN(quad/co), plus PI where co < 0, over 2 PI, plus 1 where negative;
+    // 0.25 or 0.75 where co = 0.
     let phase: Vec<f64> = cospectrum
         .iter()
         .zip(&quadrature)
         .map(|(c, q)| {
-            let p = q.atan2(*c) / (2.0 * PI);
+            if *c == 0.0 {
+                return if *q >= 0.0 { 0.25 } else { 0.75 };
+            }
+            let mut p = (q / c).atan();
+            if *c < 0.0 {
+                p += PI;
+            }
+            p /= 2.0 * PI;
             if p < 0.0 {
                 p + 1.0
             } else {
@@ -228,11 +248,17 @@ pub fn ftfreq(x: &[f64], y: &[f64], m: usize, delta: f64) -> Result<Ftfreq, Ftfr
         .map(|i| {
             let (px, py) = (ps_x[i], ps_y[i]);
             if px <= 0.0 || py <= 0.0 {
+                // COHER = machine infinity, then set to 1 (IER 68 unless 67).
+                if ier != 67 {
+                    ier = 68;
+                }
                 return 1.0;
             }
             let c = amplitude[i] * amplitude[i] / (px * py);
             if c > 1.0 {
-                ier = ier.max(68);
+                if ier != 67 {
+                    ier = 68;
+                }
                 1.0
             } else {
                 c
@@ -259,6 +285,7 @@ pub fn ftfreq(x: &[f64], y: &[f64], m: usize, delta: f64) -> Result<Ftfreq, Ftfr
 #[cfg(test)]
 mod tests {
     use super::*;
+    use std::f64::consts::PI as TRUE_PI;
 
     /// A deterministic, broadband test series (a linear congruential sequence).
     fn noise(n: usize, seed: u64) -> Vec<f64> {
@@ -286,23 +313,27 @@ mod tests {
             let s: f64 = (0..n - k).map(|t| d[t] * d[t + k]).sum();
             s / if k == 0 { n } else { n - k } as f64
         };
+        // With the true pi the two forms are identical; the routine's rounded pi (3.141593)
+        // moves them apart by about 1e-6 of the largest line.
+        let largest = f.ps_x.iter().copied().fold(0.0, f64::max);
         for i in 0..=m {
-            let w = PI * i as f64 / m as f64;
-            let lag = |k: usize| (0.54 + 0.46 * (PI * k as f64 / m as f64).cos()) * c(k);
+            let w = TRUE_PI * i as f64 / m as f64;
+            let lag = |k: usize| (0.54 + 0.46 * (TRUE_PI * k as f64 / m as f64).cos()) * c(k);
             let sum: f64 = lag(0) / 2.0
                 + (1..m).map(|k| lag(k) * (w * k as f64).cos()).sum::<f64>()
                 + lag(m) / 2.0 * (w * m as f64).cos();
-            let expected = (2.0 * delta / PI * sum).max(0.0);
-            assert!((f.ps_x[i] - expected).abs() < 1e-12, "line {i}");
+            let expected = (2.0 * delta / TRUE_PI * sum).max(0.0);
+            assert!((f.ps_x[i] - expected).abs() < 1e-5 * largest, "line {i}");
         }
-        // Trapezoidal integral over w = 0..pi/delta equals the variance (divisor N).
+        // Trapezoidal integral over w = 0..pi/delta equals the variance (divisor N), up to the
+        // routine's rounded pi.
         let dw = PI / (m as f64 * delta);
         let integral: f64 = (0..=m)
             .map(|i| if i == 0 || i == m { 0.5 } else { 1.0 } * f.ps_x[i] * dw)
             .sum();
         assert_eq!(f.ier, 0, "no line of this record is clipped at 0");
         assert!(
-            (integral - c(0)).abs() < 1e-12 * c(0),
+            (integral - c(0)).abs() < 1e-4 * c(0),
             "{integral} vs {}",
             c(0)
         );
@@ -345,6 +376,21 @@ mod tests {
         let f = ftfreq(&x, &z, m, delta).unwrap();
         let mean: f64 = f.coher.iter().sum::<f64>() / f.coher.len() as f64;
         assert!(mean < 0.9, "mean coherence {mean}");
+    }
+
+    #[test]
+    fn a_zero_spectrum_is_warning_67_with_infinite_gain_and_unit_coherence() {
+        // A constant series has no variance once its mean is removed: PS = 0, IER = 67 (which
+        // takes precedence over 68), XFER infinite, COHER 1, and the phase of a zero cospectrum
+        // 0.25 (the routine's branch for XSPECT(I) = 0).
+        let x = vec![3.0; 20];
+        let y = noise(20, 5);
+        let f = ftfreq(&x, &y, 5, 0.1).unwrap();
+        assert_eq!(f.ier, 67);
+        assert!(f.ps_x.iter().all(|p| *p == 0.0));
+        assert!(f.xfer_xy.iter().all(|g| g.is_infinite()));
+        assert!(f.coher.iter().all(|c| *c == 1.0));
+        assert!(f.phase.iter().all(|p| *p == 0.25));
     }
 
     #[test]
