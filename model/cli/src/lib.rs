@@ -33,7 +33,8 @@ where
     I: IntoIterator<Item = T>,
     T: Into<OsString> + Clone,
 {
-    let cli = match Cli::try_parse_from(args) {
+    let args: Vec<OsString> = args.into_iter().map(Into::into).collect();
+    let cli = match Cli::try_parse_from(&args) {
         Ok(c) => c,
         Err(e) => {
             // `--help` and `--version` are "errors" that print to stdout; their output must
@@ -50,7 +51,11 @@ where
             };
         }
     };
-    match run(&cli) {
+    let command_line: Vec<String> = args
+        .iter()
+        .map(|a| a.to_string_lossy().into_owned())
+        .collect();
+    match run(&cli, &command_line) {
         Ok(text) => match write_stdout(&text) {
             Ok(()) => 0,
             Err(e) => stdout_failure(&e),
@@ -95,8 +100,9 @@ pub fn inputs(cli: &Cli) -> Result<Inputs, CliError> {
     }
 }
 
-/// Runs a parsed command and returns what it prints.
-pub fn run(cli: &Cli) -> Result<String, CliError> {
+/// Runs a parsed command and returns what it prints; `command_line` (the arguments it was
+/// parsed from, the program first) is what a report records as having made it.
+pub fn run(cli: &Cli, command_line: &[String]) -> Result<String, CliError> {
     use output::emit;
     let inp = inputs(cli)?;
     match &cli.command {
@@ -109,6 +115,9 @@ pub fn run(cli: &Cli) -> Result<String, CliError> {
         Command::Spectra(a) => commands::spectra::run(a),
         Command::Oneeq(a) => commands::oneeq::run(a, &inp),
         Command::Fit(a) => commands::fit::run(a, &inp),
-        Command::Report(a) => commands::report::run(a, &inp, cli.quiet),
+        Command::Report(a) => {
+            let provenance = report::Provenance::new(command_line.to_vec(), cli.params.as_deref())?;
+            commands::report::run(a, &inp, &provenance, cli.quiet)
+        }
     }
 }

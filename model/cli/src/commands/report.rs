@@ -3,9 +3,15 @@
 use thesis::study::Inputs;
 
 use crate::args::ReportArgs;
+use crate::report::Provenance;
 use crate::CliError;
 
-/// Runs `report`.
-pub fn run(a: &ReportArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
-    crate::report::write_report(&a.out, inp, quiet, a.force)
+/// Runs `report`; `provenance` is what the page records as having made it.
+pub fn run(
+    a: &ReportArgs,
+    inp: &Inputs,
+    provenance: &Provenance,
+    quiet: bool,
+) -> Result<String, CliError> {
+    crate::report::write_report(&a.out, inp, provenance, quiet, a.force)
 }

@@ -27,6 +27,10 @@ pub enum Style {
     Dashed,
     /// A dotted line (2 px dots, 4 px gaps).
     Dotted,
+    /// A long-dashed line (18 px dashes, 6 px gaps).
+    LongDashed,
+    /// A dash-dotted line (10 px dash, 4 px gap, 2 px dot, 4 px gap).
+    DashDotted,
     /// A marker at every point, no line; the marker's shape (circle, square, triangle, diamond,
     /// cross) follows the series' palette index, so two point series differ in shape too.
     Points,

@@ -138,7 +138,74 @@ pub(super) fn draw_piece(
         Style::Dotted => root
             .draw(&DashedPathElement::new(pixels.iter().copied(), 2, 4, style))
             .map_err(drawing_error),
+        Style::LongDashed => root
+            .draw(&DashedPathElement::new(
+                pixels.iter().copied(),
+                18,
+                6,
+                style,
+            ))
+            .map_err(drawing_error),
+        Style::DashDotted => {
+            for dash in dashes(pixels, &DASH_DOT) {
+                root.draw(&PathElement::new(dash, style))
+                    .map_err(drawing_error)?;
+            }
+            Ok(())
+        }
     }
+}
+
+/// The dash-dot pattern: (drawn, skipped) lengths in px, repeated.
+const DASH_DOT: [(f64, f64); 2] = [(10.0, 4.0), (2.0, 4.0)];
+
+/// The drawn pieces of the polyline `pixels` under a repeating `pattern` of (drawn, skipped)
+/// lengths along it; the pattern runs on across the polyline's corners.
+pub(super) fn dashes(pixels: &[(i32, i32)], pattern: &[(f64, f64)]) -> Vec<Vec<(i32, i32)>> {
+    let steps: Vec<(f64, bool)> = pattern
+        .iter()
+        .flat_map(|&(on, off)| [(on, true), (off, false)])
+        .filter(|(len, _)| *len > 0.0)
+        .collect();
+    let mut out = Vec::new();
+    if steps.is_empty() {
+        return out;
+    }
+    let (mut step, mut left) = (0, steps[0].0);
+    let mut current: Vec<(i32, i32)> = Vec::new();
+    let point = |a: (i32, i32), b: (i32, i32), t: f64| {
+        let x = f64::from(a.0) + (f64::from(b.0) - f64::from(a.0)) * t;
+        let y = f64::from(a.1) + (f64::from(b.1) - f64::from(a.1)) * t;
+        (x.round() as i32, y.round() as i32)
+    };
+    for w in pixels.windows(2) {
+        let (a, b) = (w[0], w[1]);
+        let len = f64::from(b.0 - a.0).hypot(f64::from(b.1 - a.1));
+        let mut at = 0.0;
+        while len - at > 0.0 {
+            let on = steps[step].1;
+            if on && current.is_empty() {
+                current.push(point(a, b, at / len));
+            }
+            let advance = left.min(len - at);
+            at += advance;
+            left -= advance;
+            if on {
+                current.push(point(a, b, at / len));
+            }
+            if left <= 0.0 {
+                if on {
+                    out.push(std::mem::take(&mut current));
+                }
+                step = (step + 1) % steps.len();
+                left = steps[step].0;
+            }
+        }
+    }
+    if current.len() > 1 {
+        out.push(current);
+    }
+    out
 }
 
 /// A marker of shape `marker % 5` (circle, square, triangle, diamond, cross) at `(x, y)`.

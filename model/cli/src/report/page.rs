@@ -3,6 +3,7 @@
 
 use std::path::PathBuf;
 
+use super::columns;
 use crate::plot::{render_svg, Chart};
 use crate::table::Table;
 use crate::{write, CliError};
@@ -71,6 +72,64 @@ pub fn html_table(t: &Table) -> String {
     s
 }
 
+/// The CSV columns of a chart's curves: the x and the y column names, each with the unit
+/// suffix of the unit convention (`frequency_hz`, `theta_h_mag_rad_per_m_s2`).
+#[derive(Debug, Clone, Copy)]
+pub struct Columns {
+    /// The x column.
+    pub x: &'static str,
+    /// The y column.
+    pub y: &'static str,
+    /// The plotted x divided by this is the x column (10 for the Hz x 10 axis of the
+    /// thesis's Figures 3 and 4, whose CSV has `frequency_hz`).
+    pub x_scale: f64,
+}
+
+impl Columns {
+    /// Columns `x` and `y` holding the plotted values.
+    pub const fn new(x: &'static str, y: &'static str) -> Self {
+        Columns { x, y, x_scale: 1.0 }
+    }
+}
+
+/// The CSV file of the curves of the chart `name`: `name` with `.svg` replaced by
+/// `_curves.csv` (a report's tables keep the plain names).
+pub fn csv_name(name: &str) -> String {
+    format!("{}_curves.csv", name.strip_suffix(".svg").unwrap_or(name))
+}
+
+/// Every curve of `chart` as rows `curve, x, y` (long format: the curves need not share their
+/// x values), the plotted values to 7 significant digits (non-finite values, which the chart
+/// leaves out, are left out here too).
+pub fn curves_table(chart: &Chart, columns: Columns) -> Table {
+    let mut t = Table::new(&["curve", columns.x, columns.y]);
+    for s in &chart.series {
+        for (x, y) in s.x.iter().zip(&s.y) {
+            if x.is_finite() && y.is_finite() {
+                let x = x / columns.x_scale;
+                t.push(vec![
+                    s.label.clone(),
+                    format!("{x:.6e}"),
+                    format!("{y:.6e}"),
+                ]);
+            }
+        }
+    }
+    t
+}
+
+/// The explanation of every column of `t` as an HTML description list, or the first column
+/// without one.
+pub fn column_glossary(t: &Table) -> Result<String, String> {
+    let mut s = String::from("<dl class=\"columns\">");
+    for h in &t.header {
+        let text = columns::explain(h).ok_or_else(|| h.clone())?;
+        s.push_str(&format!("<dt>{}</dt><dd>{text}</dd>", escape(h)));
+    }
+    s.push_str("</dl>");
+    Ok(s)
+}
+
 /// The SVG element of a document, without the XML declaration (to embed it in HTML).
 fn strip_xml_header(svg: &str) -> &str {
     match svg.find("<svg") {
@@ -84,6 +143,7 @@ pub struct Page {
     dir: PathBuf,
     files: Vec<(String, String)>,
     body: String,
+    findings: Vec<String>,
 }
 
 impl Page {
@@ -93,32 +153,64 @@ impl Page {
             dir,
             files: Vec::new(),
             body: String::new(),
+            findings: Vec::new(),
         }
     }
 
-    /// Writes a file and lists it.
+    /// Writes a file and lists it (a name written twice is an error: one would overwrite the
+    /// other).
     pub fn file(&mut self, name: &str, what: &str, text: &str) -> Result<(), CliError> {
+        if self.files.iter().any(|(n, _)| n == name) {
+            return Err(CliError::msg(format!("the report writes `{name}` twice")));
+        }
         write(&self.dir.join(name), text)?;
         self.files.push((name.to_string(), what.to_string()));
         Ok(())
     }
 
-    /// Writes a chart as SVG, lists it and embeds it.
-    pub fn chart(&mut self, name: &str, what: &str, chart: &Chart) -> Result<(), CliError> {
+    /// Writes a chart as SVG and its curves as CSV beside it ([`curves_table`]), lists both
+    /// and embeds the SVG with its caption (`caption`: HTML, may be empty).
+    pub fn chart(
+        &mut self,
+        name: &str,
+        what: &str,
+        chart: &Chart,
+        columns: Columns,
+        caption: &str,
+    ) -> Result<(), CliError> {
         let svg = render_svg(chart).map_err(|e| CliError::context(format!("plot `{name}`"), e))?;
         self.file(name, what, &svg)?;
+        let csv = csv_name(name);
+        let curves = format!("the curves of {name}");
+        self.file(&csv, &curves, &curves_table(chart, columns).csv())?;
         let svg = strip_xml_header(&svg);
-        let values = [("name", name), ("svg", svg), ("what", what)];
+        let what = escape(what);
+        let values = [
+            ("name", name),
+            ("csv", csv.as_str()),
+            ("svg", svg),
+            ("what", what.as_str()),
+            ("caption", caption),
+        ];
         self.body.push_str(&fill(FIGURE, &values));
         Ok(())
     }
 
-    /// Writes a table as CSV, lists it and embeds it.
+    /// Writes a table as CSV, lists it and embeds it, with the meaning of each of its columns
+    /// below it ([`columns::explain`]; a column the glossary lacks is an error, so no table
+    /// reaches the page unexplained).
     pub fn table(&mut self, name: &str, what: &str, t: &Table) -> Result<(), CliError> {
+        let glossary = column_glossary(t).map_err(|column| {
+            CliError::msg(format!(
+                "table `{name}`: the column `{column}` has no explanation in the report's glossary"
+            ))
+        })?;
         self.file(name, what, &t.csv())?;
+        let what = escape(what);
         self.body
-            .push_str(&fill(TABLE, &[("name", name), ("what", what)]));
+            .push_str(&fill(TABLE, &[("name", name), ("what", &what)]));
         self.body.push_str(&html_table(t));
+        self.body.push_str(&glossary);
         self.body.push('\n');
         Ok(())
     }
@@ -128,21 +220,41 @@ impl Page {
         self.body.push_str(html);
     }
 
+    /// Adds a finding (HTML text) to the summary at the top of the page; the section that
+    /// computes a result states it, so the summary is never typed apart from the numbers.
+    pub fn finding(&mut self, html: String) {
+        self.findings.push(html);
+    }
+
+    /// The findings so far.
+    pub fn findings(&self) -> &[String] {
+        &self.findings
+    }
+
     /// The number of files written so far.
     pub fn file_count(&self) -> usize {
         self.files.len()
     }
 
-    /// The self-contained `index.html`: `assumptions` (placeholder, value) pairs, the list of
-    /// files and the body.
-    pub fn index(&self, assumptions: &[(&str, &str)]) -> String {
+    /// The self-contained `index.html`: the page's (placeholder, value) pairs `values`
+    /// (provenance, assumptions), the summary of findings, the list of files and the body.
+    pub fn index(&self, values: &[(&str, &str)]) -> String {
         let files: String = self
             .files
             .iter()
             .map(|(name, what)| fill(FILE, &[("name", name), ("what", &escape(what))]))
             .collect();
-        let mut values = assumptions.to_vec();
-        values.extend([("files", files.as_str()), ("body", self.body.as_str())]);
+        let summary: String = self
+            .findings
+            .iter()
+            .map(|f| format!("<li>{f}</li>"))
+            .collect();
+        let mut values = values.to_vec();
+        values.extend([
+            ("summary", summary.as_str()),
+            ("files", files.as_str()),
+            ("body", self.body.as_str()),
+        ]);
         fill(PAGE, &values)
     }
 }
@@ -163,14 +275,11 @@ mod tests {
     #[test]
     fn every_template_placeholder_is_filled() {
         let keys = [
-            "ear_x",
-            "ear_y",
-            "ear_z",
-            "neck_inertia",
-            "beta_theta_n",
-            "beta_phi_n",
-            "beta_phi_h",
-            "gravity",
+            "provenance",
+            "assumptions",
+            "summary",
+            "csv",
+            "caption",
             "files",
             "body",
             "name",
