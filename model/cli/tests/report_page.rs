@@ -28,12 +28,12 @@ fn report() -> &'static (PathBuf, String, PathBuf) {
         let params = d.join("my parameters.toml");
         std::fs::write(&params, PARAMETERS).unwrap();
         let out = d.join("report");
-        let status = Command::new(env!("CARGO_BIN_EXE_headneck"))
+        let run = Command::new(env!("CARGO_BIN_EXE_headneck"))
             .args(["--quiet", "--params", params.to_str().unwrap()])
             .args(["report", "--out", out.to_str().unwrap()])
-            .status()
+            .output()
             .unwrap();
-        assert!(status.success());
+        assert!(run.status.success(), "{run:?}");
         let index = std::fs::read_to_string(out.join("index.html")).unwrap();
         (out, index, params)
     })
@@ -112,11 +112,11 @@ fn the_page_records_version_command_line_and_parameter_file() {
 fn without_a_parameter_file_the_page_says_built_in_thesis_data() {
     let d = std::env::temp_dir().join(format!("headneck-page-plain-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);
-    let status = Command::new(env!("CARGO_BIN_EXE_headneck"))
+    let run = Command::new(env!("CARGO_BIN_EXE_headneck"))
         .args(["--quiet", "report", "--out", d.to_str().unwrap()])
-        .status()
+        .output()
         .unwrap();
-    assert!(status.success());
+    assert!(run.status.success(), "{run:?}");
     let index = read(&d, "index.html");
     let provenance = between(&index, "<h2 id=\"provenance\">", "<h2");
     assert!(provenance.contains("built-in thesis data"), "{provenance}");
@@ -300,7 +300,15 @@ fn magnitude_curves_are_normalised_over_the_documented_band() {
 fn imaginary_plots_mark_5_hz_and_state_the_sign_convention() {
     let (dir, index, _) = report();
     for case in HelmetCase::ALL {
-        let marker = curve(dir, &format!("imag_{}_curves.csv", case.name()), "5 Hz");
+        let file = format!("imag_{}_curves.csv", case.name());
+        for label in ["thesis model", "consistent 1-DOF", "consistent 4-DOF"] {
+            let in_band = curve(dir, &file, label)
+                .into_iter()
+                .filter(|(f, _)| (1.0..=10.0).contains(f))
+                .fold(0.0f64, |m, (_, v)| m.max(v.abs()));
+            assert!((in_band - 1.0).abs() < 1e-6, "{file} {label}: {in_band}");
+        }
+        let marker = curve(dir, &file, "5 Hz");
         assert!(
             marker.iter().all(|(f, _)| (f - 5.0).abs() < 1e-9),
             "{marker:?}"

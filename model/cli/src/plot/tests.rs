@@ -451,6 +451,54 @@ fn points_use_distinct_markers_and_explicit_colours() {
     assert_eq!(count(&svg, "fill=\"#009E73\""), 4);
 }
 
+#[test]
+fn dash_patterns_cover_the_line_in_order_and_leave_gaps() {
+    use super::draw::dashes;
+    // A 40 px horizontal line under (10 on, 4 off, 2 on, 4 off): on at 0-10, 14-16, 20-30,
+    // 34-36; the pattern runs on across the corner at x = 25.
+    let line = [(0, 0), (25, 0), (40, 0)];
+    let d = dashes(&line, &[(10.0, 4.0), (2.0, 4.0)]);
+    let spans: Vec<(i32, i32)> = d
+        .iter()
+        .map(|p| (p.first().unwrap().0, p.last().unwrap().0))
+        .collect();
+    assert_eq!(spans, [(0, 10), (14, 16), (20, 30), (34, 36)]);
+    // The dash across the corner keeps the corner point.
+    assert_eq!(d[2], [(20, 0), (25, 0), (30, 0)]);
+    assert!(dashes(&line, &[]).is_empty());
+    assert!(dashes(&[(0, 0)], &[(1.0, 1.0)]).is_empty());
+}
+
+#[test]
+fn every_line_style_draws_differently() {
+    let x: Vec<f64> = (0..50).map(f64::from).collect();
+    let y: Vec<f64> = x.iter().map(|x| x.sin()).collect();
+    let styles = [
+        Style::Solid,
+        Style::Dashed,
+        Style::Dotted,
+        Style::LongDashed,
+        Style::DashDotted,
+    ];
+    let svgs: Vec<String> = styles
+        .iter()
+        .map(|&s| {
+            let chart = Chart::new("", "x (1)", "y (1)").with_series(
+                Series::new("s", x.clone(), y.clone())
+                    .with_style(s)
+                    .with_colour(Colour::Rgb(1, 2, 3)),
+            );
+            render_svg(&chart).unwrap()
+        })
+        .collect();
+    for (i, a) in svgs.iter().enumerate() {
+        assert!(a.contains("stroke=\"#010203\""), "{:?} draws", styles[i]);
+        for (j, b) in svgs.iter().enumerate().skip(i + 1) {
+            assert_ne!(a, b, "{:?} and {:?}", styles[i], styles[j]);
+        }
+    }
+}
+
 /// The layout `render_svg` would choose for `chart`.
 fn chosen_layout(chart: &Chart) -> Layout {
     let series = prepare_series(chart).unwrap();

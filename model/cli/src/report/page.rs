@@ -273,6 +273,48 @@ mod tests {
     }
 
     #[test]
+    fn a_table_with_an_unexplained_column_or_a_file_written_twice_is_an_error() {
+        let dir = std::env::temp_dir().join(format!("headneck-page-unit-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let mut page = Page::new(dir.clone());
+        let mut t = Table::new(&["case", "computed_4dof_N_cm"]);
+        t.push(vec!["center".into(), "-29.4".into()]);
+        page.table("ok.csv", "a table", &t).unwrap();
+        assert!(page.body.contains("<dt>computed_4dof_N_cm</dt><dd>"));
+        let e = page.file("ok.csv", "again", "x").unwrap_err();
+        assert!(e.to_string().contains("writes `ok.csv` twice"), "{e}");
+        let bad = Table::new(&["case", "mystery_hz"]);
+        let e = page.table("bad.csv", "a table", &bad).unwrap_err();
+        assert!(
+            e.to_string().contains("`mystery_hz` has no explanation"),
+            "{e}"
+        );
+        assert!(!dir.join("bad.csv").exists(), "nothing written");
+        let _ = std::fs::remove_dir_all(&dir);
+    }
+
+    #[test]
+    fn curves_are_written_long_with_the_x_scale_undone() {
+        use crate::plot::Series;
+        let chart = Chart::new("t", "x", "y")
+            .with_series(Series::new(
+                "a, quoted",
+                vec![10.0, 20.0],
+                vec![1.0, f64::NAN],
+            ))
+            .with_series(Series::new("b", vec![30.0], vec![3.0]));
+        let columns = Columns {
+            x_scale: 10.0,
+            ..Columns::new("frequency_hz", "value_normalised")
+        };
+        assert_eq!(
+            curves_table(&chart, columns).csv(),
+            "curve,frequency_hz,value_normalised\n\"a, quoted\",1.000000e0,1.000000e0\nb,3.000000e0,3.000000e0\n"
+        );
+        assert_eq!(csv_name("imag_center.svg"), "imag_center_curves.csv");
+    }
+
+    #[test]
     fn every_template_placeholder_is_filled() {
         let keys = [
             "provenance",
