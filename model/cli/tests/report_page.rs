@@ -109,6 +109,23 @@ fn the_page_records_version_command_line_and_parameter_file() {
 }
 
 #[test]
+fn no_placeholder_is_left_unfilled() {
+    let (_, index, _) = report();
+    let mut rest = index.as_str();
+    while let Some(i) = rest.find('{') {
+        let after = &rest[i + 1..];
+        let key = after
+            .find(|c: char| !(c.is_ascii_lowercase() || c == '_'))
+            .map_or(after, |n| &after[..n]);
+        assert!(
+            key.is_empty() || !after[key.len()..].starts_with('}'),
+            "{{{key}}} left in the page"
+        );
+        rest = after;
+    }
+}
+
+#[test]
 fn without_a_parameter_file_the_page_says_built_in_thesis_data() {
     let d = std::env::temp_dir().join(format!("headneck-page-plain-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&d);

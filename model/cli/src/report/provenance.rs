@@ -137,7 +137,7 @@ pub fn assumptions_html(inp: &Inputs) -> String {
         (
             "modal damping ratio",
             (THESIS_MODAL_DAMPING_RATIO.to_string(), ""),
-            "of every mode of the frequency responses: the thesis's recommended 19% of critical",
+            "of every mode of the frequency responses: the thesis's recommended value",
         ),
         (
             "head-bobbing frequency",

@@ -10,7 +10,7 @@ use thesis::units::STANDARD_GRAVITY;
 
 use crate::plot::{Chart, Style};
 use crate::report::charts::{chart, series};
-use crate::report::page::{escape, Columns, Page};
+use crate::report::page::{escape, fill, Columns, Page};
 use crate::table::{num, Table};
 use crate::CliError;
 
@@ -50,7 +50,19 @@ pub(super) fn write(page: &mut Page, inp: &Inputs, tick: &dyn Fn()) -> Result<()
     let tuned = HeadSpring::ForHeadBobbingAt(HEAD_BOBBING_FREQUENCY_HZ);
     let sine_motion = fore_aft(sine);
     let run = time_history(inp, HelmetCase::Center, tuned, &sine_motion, &opts)?;
-    page.text(TIME_HISTORIES);
+    let (sine_g, sine_hz) = (SINE_PEAK_G.to_string(), SINE_FREQUENCY_HZ.to_string());
+    let (band_low, band_high) = (RANDOM_BAND_HZ.0.to_string(), RANDOM_BAND_HZ.1.to_string());
+    let rms = RANDOM_RMS.to_string();
+    page.text(&fill(
+        TIME_HISTORIES,
+        &[
+            ("sine_g", &sine_g),
+            ("sine_hz", &sine_hz),
+            ("band_low", &band_low),
+            ("band_high", &band_high),
+            ("rms", &rms),
+        ],
+    ));
     let peak = |run: &TimeHistory| {
         format!(
             "theta_H peaks at {} rad from equilibrium, theta_N at {} rad",
