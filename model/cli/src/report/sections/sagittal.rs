@@ -175,16 +175,27 @@ fn direction(im: f64) -> &'static str {
 
 /// The summary's statement of the imaginary parts' sign at 5 Hz against Figure 3.
 fn sign_finding(cases: &[Sagittal]) -> String {
-    let down = cases
-        .iter()
-        .filter(|s| one_dof_at_bobbing(s).im < 0.0)
-        .count();
+    let (down, up): (Vec<&Sagittal>, Vec<&Sagittal>) =
+        cases.iter().partition(|s| one_dof_at_bobbing(s).im < 0.0);
+    let names = |of: &[&Sagittal]| {
+        of.iter()
+            .map(|s| s.one.case.name())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let up_text = if up.is_empty() {
+        String::new()
+    } else {
+        format!(" (positive for {})", names(&up))
+    };
     format!(
         "Sign convention: with a = A e^(j w t) and theta_H positive forward, the consistent 1-DOF \
-         model's imaginary part at 5 Hz is negative (a downward spike) for {down} of {} helmets, \
-         where the thesis's Figure 3 shows 'the upward spike produced by the model near 5 Hz'. \
-         The thesis does not state its convention; the sign flips with e^(-j w t) or with the \
-         sign of theta_H, so the figures compare the spike's position and width, not its sign.",
+         model's imaginary part at {HEAD_BOBBING_FREQUENCY_HZ} Hz is negative (a downward spike) \
+         for {} of {} helmets{up_text}, where the thesis's Figure 3 shows 'the upward spike \
+         produced by the model near 5 Hz'. The thesis does not state its convention; the sign \
+         flips with e^(-j w t) or with the sign of theta_H, so the figures compare the spike's \
+         position and width, not its sign.",
+        down.len(),
         cases.len()
     )
 }
