@@ -264,8 +264,10 @@ fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
          a = A e^(j w t), theta_H positive forward (head flexion). The dotted line marks \
          {HEAD_BOBBING_FREQUENCY_HZ} Hz, where the consistent 1-DOF model's spike points {} \
          (Im = {:.3e} rad per m/s^2) and the 4-DOF model's points {} (Im = {:.3e} rad per \
-         m/s^2); the thesis's Figure 3 shows an upward spike near 5 Hz, under a convention it \
-         does not state (the sign flips with e^(-j w t) or with the sign of theta_H).",
+         m/s^2). The thesis's Figures 3 and 4 plot this quantity (the imaginary coefficient of \
+         the Z-axis transfer function against frequency x 10); its text reads Figure 3a's model \
+         curve as an upward spike near 5 Hz, under a convention it does not state (the sign \
+         flips with e^(-j w t) or with the sign of theta_H).",
         direction(one.im),
         one.im,
         direction(four.im),
