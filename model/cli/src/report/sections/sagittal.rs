@@ -219,7 +219,7 @@ fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
         vec![
             series(
                 &format!(
-                    "thesis model (ONEEQ, beta {} N cm/rad)",
+                    "thesis model (ONEEQ, beta {} N*cm/rad)",
                     s.oneeq.row.dynamic_n_cm
                 ),
                 ox,
@@ -228,7 +228,7 @@ fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
             ),
             series(
                 &format!(
-                    "consistent 1-DOF (beta {:.0} N cm/rad, {pct}%)",
+                    "consistent 1-DOF (beta {:.0} N*cm/rad, {pct}%)",
                     n_m_to_n_cm(s.one.at_target.beta)
                 ),
                 x1.clone(),
@@ -237,7 +237,7 @@ fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
             ),
             series(
                 &format!(
-                    "consistent 4-DOF (beta {:.0} N cm/rad, {pct}%)",
+                    "consistent 4-DOF (beta {:.0} N*cm/rad, {pct}%)",
                     n_m_to_n_cm(s.four.at_target.beta)
                 ),
                 x4.clone(),
