@@ -5,7 +5,7 @@
 use model::analysis::frf::linear_grid;
 use nalgebra::Complex;
 use thesis::data::{HelmetCase, TABLE7};
-use thesis::oneeq::{Entry, OneeqRow};
+use thesis::oneeq::{Entry, PrintedLine};
 use thesis::study::{
     case_response, first_table7_row, oneeq_run, tuned_case, Axis, CaseResponse, HeadSpring, Inputs,
     ModelKind, OneeqRun, TunedCase, HEAD_BOBBING_FREQUENCY_HZ, RESPONSE_BAND_HZ,
@@ -99,12 +99,17 @@ pub(super) fn frequency_responses(
     Ok(cases)
 }
 
-/// ONEEQ's excitation frequencies (x 10) from the first plotted one, with `value` of each line.
-fn oneeq_points(run: &OneeqRun, value: impl Fn(&OneeqRow) -> f64) -> (Vec<f64>, Vec<f64>) {
-    run.rows
+/// What ONEEQ's print loop printed (`FREQ(I)` x 10 and `value` of line I, from the FTFREQ
+/// emulation), from its first excitation frequency that the thesis shows. These are the
+/// program's printed columns, not a transfer estimate: `XSPECT(I+FCOUNT)` is the quadrature
+/// spectrum of the line 0.5 Hz below `FREQ(I)` (the listing's index shift), plotted where the
+/// program printed it.
+fn oneeq_points(run: &OneeqRun, value: impl Fn(&PrintedLine) -> f64) -> (Vec<f64>, Vec<f64>) {
+    run.printed
+        .lines
         .iter()
-        .filter(|r| r.frequency >= ONEEQ_FIRST_PLOTTED_HZ)
-        .map(|r| (r.frequency * THESIS_FREQUENCY_SCALE, value(r)))
+        .filter(|l| l.freq >= ONEEQ_FIRST_PLOTTED_HZ)
+        .map(|l| (l.freq * THESIS_FREQUENCY_SCALE, value(l)))
         .unzip()
 }
 
@@ -203,7 +208,7 @@ fn sign_finding(cases: &[Sagittal]) -> String {
 /// Figure 3's quantity: Im(theta_H / z''), each curve normalised over the band, with the
 /// 5 Hz head-bobbing frequency marked; and its caption.
 fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
-    let (ox, oim) = oneeq_points(&s.oneeq, |r| r.transfer.im);
+    let (ox, oim) = oneeq_points(&s.oneeq, |l| l.xspect);
     let (x1, im1) = flexion_points(&s.one_response, |v| v.im);
     let (x4, im4) = flexion_points(&s.four_response, |v| v.im);
     let pct = (THESIS_MODAL_DAMPING_RATIO * 100.0).round();
@@ -219,7 +224,7 @@ fn imaginary_chart(s: &Sagittal) -> (Chart, String) {
         vec![
             series(
                 &format!(
-                    "thesis model (ONEEQ, beta {} N*cm/rad)",
+                    "thesis model (ONEEQ as printed: XSPECT, beta {} N*cm/rad)",
                     s.oneeq.row.dynamic_n_cm
                 ),
                 ox,
@@ -281,7 +286,7 @@ const MAGNITUDE_RANGE: (f64, f64) = (1e-4, 1e2);
 
 /// |theta_H / z''|, normalised over the band, on a log axis; and its caption.
 fn magnitude_chart(s: &Sagittal) -> (Chart, String) {
-    let (ox, omag) = oneeq_points(&s.oneeq, |r| r.amplitude);
+    let (ox, omag) = oneeq_points(&s.oneeq, |l| l.amphas);
     let (x1, m1) = flexion_points(&s.one_response, |v| v.norm());
     let (x4, m4) = flexion_points(&s.four_response, |v| v.norm());
     let name = s.one.case.name();
@@ -296,7 +301,12 @@ fn magnitude_chart(s: &Sagittal) -> (Chart, String) {
         "frequency x 10 (Hz x 10)",
         "magnitude (normalised, log scale)",
         vec![
-            series("thesis model (ONEEQ)", ox, omag, Style::Points),
+            series(
+                "thesis model (ONEEQ as printed: AMPHAS)",
+                ox,
+                omag,
+                Style::Points,
+            ),
             series(
                 "consistent 1-DOF",
                 x1.clone(),
@@ -316,8 +326,8 @@ fn magnitude_chart(s: &Sagittal) -> (Chart, String) {
     let (b0, b1) = NORMALISATION_BAND_HZ;
     let beyond = if top.1 > 1.0 {
         format!(
-            " Outside the band the program's estimate reaches {} times its in-band peak, at {} Hz \
-             (one short window of its summed multi-sine, ONEEQ.FOR as listed).",
+            " Outside the band the program's printed AMPHAS reaches {} times its in-band peak, at \
+             {} Hz (one short window of its summed multi-sine, ONEEQ.FOR as listed).",
             num(top.1, 1),
             num(top.0 / THESIS_FREQUENCY_SCALE, 1)
         )
