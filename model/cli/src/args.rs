@@ -9,6 +9,8 @@ use thesis::study::{
     ModelKind, FIT_INITIAL_BETA_N_CM, RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO,
 };
 
+use crate::units;
+
 /// Head-neck-helmet vibration analyses of Hayes (1988), recomputed from the model's energies.
 #[derive(Debug, Parser)]
 #[command(name = "headneck", version)]
@@ -109,9 +111,10 @@ pub struct CaseArgs {
     /// Which model.
     #[arg(long, value_enum, default_value = "4dof")]
     pub model: ModelArg,
-    /// Head flexion spring beta_thetaH in N*cm/rad (the thesis's unit); default: the value
-    /// that puts the head-bobbing mode at 5 Hz.
-    #[arg(long, allow_negative_numbers = true, value_name = "N_CM_PER_RAD")]
+    /// Head flexion spring beta_thetaH, N*cm/rad; a unit may be given (`15N*m/rad`). Default:
+    /// the value that puts the head-bobbing mode at 5 Hz.
+    #[arg(long, allow_negative_numbers = true, value_name = "N*cm/rad",
+          value_parser = units::rotational_stiffness)]
     pub beta: Option<f64>,
 }
 
@@ -122,7 +125,8 @@ pub struct ModesArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Modal damping ratio for the damped modes (the thesis recommends about 0.19).
-    #[arg(long, allow_negative_numbers = true, default_value_t = THESIS_MODAL_DAMPING_RATIO)]
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO",
+          default_value_t = THESIS_MODAL_DAMPING_RATIO)]
     pub damping: f64,
     /// Machine-readable output.
     #[command(flatten)]
@@ -136,16 +140,22 @@ pub struct FrfArgs {
     #[command(flatten)]
     pub case: CaseArgs,
     /// Modal damping ratio.
-    #[arg(long, allow_negative_numbers = true, default_value_t = THESIS_MODAL_DAMPING_RATIO)]
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO",
+          default_value_t = THESIS_MODAL_DAMPING_RATIO)]
     pub damping: f64,
     /// Base excitation channel: x, y or z.
-    #[arg(long, default_value = "z")]
-    pub input: String,
+    #[arg(long, default_value = "z", value_name = "x|y|z")]
+    pub channel: String,
+    /// Refused: the old name of `--channel`.
+    #[command(flatten)]
+    pub old_input: OldInput,
     /// Lowest frequency, Hz.
-    #[arg(long, allow_negative_numbers = true, default_value_t = RESPONSE_BAND_HZ.0)]
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency, default_value_t = RESPONSE_BAND_HZ.0)]
     pub from: f64,
     /// Highest frequency, Hz.
-    #[arg(long, allow_negative_numbers = true, default_value_t = RESPONSE_BAND_HZ.1)]
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency, default_value_t = RESPONSE_BAND_HZ.1)]
     pub to: f64,
     /// Number of frequencies.
     #[arg(long, default_value_t = 200)]
@@ -164,46 +174,85 @@ pub struct SimulateArgs {
     /// Base excitation channel: x, y or z. The run starts at rest in the static equilibrium of
     /// HeadNeck4's zero-neutral-angle springs, which is (nearly) upright, where z barely excites
     /// flexion (it enters through sin theta); hence the default x.
-    #[arg(long, default_value = "x")]
-    pub input: String,
-    /// Sine excitation: peak base acceleration in g.
-    #[arg(long, allow_negative_numbers = true, value_name = "G")]
+    #[arg(long, default_value = "x", value_name = "x|y|z")]
+    pub channel: String,
+    /// Refused: the old name of `--channel`.
+    #[command(flatten)]
+    pub old_input: OldInput,
+    /// Sine excitation: peak base acceleration with its unit, `0.5g` or `4.9m/s^2` (a bare
+    /// number is refused: it used to mean g).
+    #[arg(long, allow_negative_numbers = true, value_name = "m/s^2|g",
+          value_parser = units::acceleration_with_unit)]
     pub sine: Option<f64>,
     /// Sine frequency, Hz.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 3.0)]
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency, default_value_t = 3.0)]
     pub frequency: f64,
-    /// Band-limited random excitation: RMS base acceleration in m/s^2 (band --band-low..--band-high).
-    #[arg(long, allow_negative_numbers = true, value_name = "M_PER_S2")]
+    /// Band-limited random excitation: RMS base acceleration, m/s^2 (or `0.05g`), in the band
+    /// --band-low..--band-high.
+    #[arg(long, allow_negative_numbers = true, value_name = "m/s^2",
+          value_parser = units::acceleration)]
     pub random: Option<f64>,
     /// Lower edge of the random band, Hz.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.5)]
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency, default_value_t = 0.5)]
     pub band_low: f64,
     /// Upper edge of the random band, Hz.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 20.0)]
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency, default_value_t = 20.0)]
     pub band_high: f64,
     /// Seed of the random excitation.
     #[arg(long, default_value_t = 1988)]
     pub seed: u64,
-    /// A recorded base acceleration: CSV with columns time (s), acceleration (m/s^2).
-    #[arg(long, value_name = "CSV")]
+    /// A recorded base acceleration: CSV with columns time (s), acceleration (m/s^2), e.g.
+    /// `time_s,acceleration_m_s2`.
+    #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
     /// Duration, s.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 5.0)]
+    #[arg(long, allow_negative_numbers = true, value_name = "s",
+          value_parser = units::time, default_value_t = 5.0)]
     pub duration: f64,
     /// Output step, s.
-    #[arg(long, allow_negative_numbers = true, default_value_t = 0.001)]
+    #[arg(long, allow_negative_numbers = true, value_name = "s",
+          value_parser = units::time, default_value_t = 0.001)]
     pub step: f64,
-    /// Machine-readable output (the time history).
+    /// Machine-readable output (the time history, with the base acceleration; it feeds
+    /// `spectra --record`).
     #[command(flatten)]
     pub out: OutputArgs,
+}
+
+/// The retired `--input` flag, which meant a channel in `frf` and `simulate` and a file in
+/// `spectra`: accepted by the parser only to be refused with the new flag's name.
+#[derive(Debug, Args, Clone, Default)]
+pub struct OldInput {
+    /// Refused: `--channel` (frf, simulate) or `--record` (spectra).
+    #[arg(long = "input", hide = true, value_name = "OLD")]
+    pub input: Option<String>,
 }
 
 /// `spectra`.
 #[derive(Debug, Args)]
 pub struct SpectraArgs {
-    /// CSV with columns time (s), input, output (uniformly sampled).
-    #[arg(long, value_name = "CSV")]
-    pub input: PathBuf,
+    /// The record: CSV with a time column (s) and the input and output columns, uniformly
+    /// sampled; `simulate --csv` writes one.
+    #[arg(long, value_name = "FILE", required_unless_present = "input")]
+    pub record: Option<PathBuf>,
+    /// Refused: the old name of `--record`.
+    #[command(flatten)]
+    pub old_input: OldInput,
+    /// The time column's name (s); default: `time_s` when the record has it, else the first
+    /// column.
+    #[arg(long, value_name = "NAME")]
+    pub time_column: Option<String>,
+    /// The input (excitation) column's name; default: the record's one `base_a*_m_s2` column
+    /// that is not all zero (simulate's base acceleration), else the second column.
+    #[arg(long, value_name = "NAME")]
+    pub input_column: Option<String>,
+    /// The output (response) column's name; default: `theta_h_rad` when the record has it
+    /// (simulate's head flexion), else the third column.
+    #[arg(long, value_name = "NAME")]
+    pub output_column: Option<String>,
     /// Welch segment length (samples).
     #[arg(long, default_value_t = 256)]
     pub segment: usize,
@@ -241,20 +290,39 @@ pub struct FitArgs {
     /// Helmet case whose 1-DOF model is fitted.
     #[arg(long, default_value = "center")]
     pub case: String,
-    /// Measured theta_H / z'' frequency response: CSV with columns frequency_hz, real, imag.
-    #[arg(long, value_name = "CSV")]
+    /// Measured theta_H response to base acceleration, rad/(m/s^2): CSV with a `frequency_hz`
+    /// column and a real and an imaginary column: `real,imag`, or the `theta_h_re_*`/
+    /// `theta_h_im_*` columns of `frf --csv`, or the `h1_re_*`/`h1_im_*` columns of
+    /// `spectra --csv`, found by name (or named by --real-column/--imag-column).
+    #[arg(long, value_name = "FILE")]
     pub data: PathBuf,
+    /// The real part's column (default: found by name, see --data).
+    #[arg(long, value_name = "NAME")]
+    pub real_column: Option<String>,
+    /// The imaginary part's column (default: found by name, see --data).
+    #[arg(long, value_name = "NAME")]
+    pub imag_column: Option<String>,
+    /// The base excitation channel of the data: x or z (the 1-DOF model has no y).
+    #[arg(long, default_value = "z", value_name = "x|z")]
+    pub channel: String,
     /// Also fit a free input gain (recommended for data from a model with a neck).
     #[arg(long)]
     pub free_gain: bool,
-    /// Only fit frequencies at or above this (Hz).
-    #[arg(long, allow_negative_numbers = true)]
+    /// Only fit frequencies at or above this, Hz.
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency)]
     pub band_low: Option<f64>,
-    /// Initial spring guess, N*cm/rad.
-    #[arg(long, allow_negative_numbers = true, default_value_t = FIT_INITIAL_BETA_N_CM)]
+    /// Only fit frequencies at or below this, Hz.
+    #[arg(long, allow_negative_numbers = true, value_name = "Hz",
+          value_parser = units::frequency)]
+    pub band_high: Option<f64>,
+    /// Initial spring guess, N*cm/rad (or with a unit, `38N*m/rad`).
+    #[arg(long, allow_negative_numbers = true, value_name = "N*cm/rad",
+          value_parser = units::rotational_stiffness, default_value_t = FIT_INITIAL_BETA_N_CM)]
     pub beta0: f64,
-    /// Initial damping guess.
-    #[arg(long, allow_negative_numbers = true, default_value_t = THESIS_MODAL_DAMPING_RATIO)]
+    /// Initial damping ratio guess.
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO",
+          default_value_t = THESIS_MODAL_DAMPING_RATIO)]
     pub zeta0: f64,
     /// Accept a poor fit (R^2 below 0.8, or a parameter at its bound) with exit status 0;
     /// without it a poor fit prints its result and fails.

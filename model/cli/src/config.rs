@@ -8,6 +8,9 @@ use serde::Deserialize;
 use thesis::case::Assumptions;
 use thesis::data::{Aviator, Helmet, HelmetCase, Segment};
 use thesis::study::Inputs;
+use thesis::units::n_cm_to_n_m;
+
+use crate::units::readable;
 
 /// Overrides of one Table 5 segment.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -45,7 +48,8 @@ pub struct HelmetFile {
     pub inertia_kg_cm2: Option<[f64; 3]>,
 }
 
-/// Overrides of the assumptions (SI for springs, as documented on [`thesis::case::Assumptions`]).
+/// Overrides of the assumptions. Springs are in N*cm/rad and gravity in m/s^2, as every
+/// input of the command (README, "Units"); the names say so.
 #[derive(Debug, Clone, Default, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct AssumptionsFile {
@@ -53,15 +57,31 @@ pub struct AssumptionsFile {
     pub ear_canal_cm: Option<[f64; 3]>,
     /// Use Table 5's neck inertia as `I^O`.
     pub neck_inertia: Option<bool>,
-    /// `beta_thetaN`, N·m/rad.
-    pub beta_theta_n: Option<f64>,
-    /// `beta_phiN`, N·m/rad.
-    pub beta_phi_n: Option<f64>,
-    /// `beta_phiH`, N·m/rad.
-    pub beta_phi_h: Option<f64>,
-    /// Gravity, m/s².
-    pub gravity: Option<f64>,
+    /// `beta_thetaN`, N*cm/rad.
+    pub beta_theta_n_n_cm_per_rad: Option<f64>,
+    /// `beta_phiN`, N*cm/rad.
+    pub beta_phi_n_n_cm_per_rad: Option<f64>,
+    /// `beta_phiH`, N*cm/rad.
+    pub beta_phi_h_n_cm_per_rad: Option<f64>,
+    /// Gravity, m/s^2. `gravity`, its name before units were in names, is accepted: its unit
+    /// did not change, so it cannot be misread.
+    #[serde(alias = "gravity")]
+    pub gravity_m_s2: Option<f64>,
+    /// The old `beta_thetaN` key, in N*m/rad: refused (see [`RENAMED_KEYS`]).
+    beta_theta_n: Option<toml::Value>,
+    /// The old `beta_phiN` key, in N*m/rad: refused.
+    beta_phi_n: Option<toml::Value>,
+    /// The old `beta_phiH` key, in N*m/rad: refused.
+    beta_phi_h: Option<toml::Value>,
 }
+
+/// The `[assumptions]` keys whose unit changed, and the key and unit that replace them. A
+/// value under an old key is refused, never silently read in the new unit.
+pub const RENAMED_KEYS: [(&str, &str); 3] = [
+    ("beta_theta_n", "beta_theta_n_n_cm_per_rad"),
+    ("beta_phi_n", "beta_phi_n_n_cm_per_rad"),
+    ("beta_phi_h", "beta_phi_h_n_cm_per_rad"),
+];
 
 /// The whole file.
 #[derive(Debug, Clone, Default, Deserialize)]
@@ -110,19 +130,21 @@ const MAX_DISTANCE_CM: f64 = 100.0;
 /// pulse the model could describe (it is a small-vibration model).
 const MAX_GRAVITY_M_S2: f64 = 1000.0;
 
-/// A number as a person reads it: plain in the usual range, in scientific notation when it
-/// would print with more than a handful of digits (`1e308`, not 309 digits).
-fn readable(v: f64) -> String {
-    if v != 0.0 && !(1e-4..1e6).contains(&v.abs()) {
-        format!("{v:e}")
-    } else {
-        format!("{v}")
-    }
-}
+/// The stiffest neck spring, N*cm/rad, the file may give: 1e8 N*cm/rad (1e6 N*m/rad) is the
+/// top of the study's spring searches and some 10^5 times the thesis's springs; beyond it the
+/// spring is a unit slip, and the eigenproblems lose every digit of the other terms.
+const MAX_SPRING_N_CM_PER_RAD: f64 = 1e8;
+
+/// The largest principal moment, kg*cm^2, the file may give: 1e6 kg*cm^2 (100 kg*m^2) is
+/// some thousand times a head's; beyond it a value is a unit slip.
+const MAX_INERTIA_KG_CM2: f64 = 1e6;
+
+/// The largest mass, kg, the file may give: a hundred times a head's.
+const MAX_MASS_KG: f64 = 500.0;
 
 fn check_finite(what: &str, values: &[f64]) -> Result<(), String> {
     match values.iter().find(|v| !v.is_finite()) {
-        Some(v) => Err(format!("{what} must be finite, found {v}")),
+        Some(v) => Err(format!("{what} must be finite, found {}", readable(*v))),
         None => Ok(()),
     }
 }
@@ -140,13 +162,35 @@ fn check_location(what: &str, values: &[f64]) -> Result<(), String> {
     }
 }
 
+/// A mass in kg: positive, finite, at most [`MAX_MASS_KG`].
+fn check_mass(what: &str, m: f64) -> Result<(), String> {
+    if m.is_finite() && m > 0.0 && m <= MAX_MASS_KG {
+        Ok(())
+    } else {
+        Err(format!(
+            "{what} must be positive and at most {MAX_MASS_KG} kg, found {} kg",
+            readable(m)
+        ))
+    }
+}
+
+/// Principal moments in kg*cm^2: finite, none beyond [`MAX_INERTIA_KG_CM2`].
+fn check_inertia(what: &str, values: &[f64]) -> Result<(), String> {
+    check_finite(what, values)?;
+    match values.iter().find(|v| v.abs() > MAX_INERTIA_KG_CM2) {
+        Some(v) => Err(format!(
+            "{what} has a moment of {} kg*cm^2, beyond {} kg*cm^2 (a thousand times a \
+             head's: a unit slip?)",
+            readable(*v),
+            readable(MAX_INERTIA_KG_CM2)
+        )),
+        None => Ok(()),
+    }
+}
+
 fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), String> {
     if let Some(m) = f.mass_kg {
-        if !(m.is_finite() && m > 0.0) {
-            return Err(format!(
-                "aviator.{name}.mass_kg must be positive, found {m}"
-            ));
-        }
+        check_mass(&format!("aviator.{name}.mass_kg"), m)?;
         s.mass_kg = m;
     }
     if let Some(l) = f.location_cm {
@@ -154,7 +198,7 @@ fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), Str
         s.location_cm = l;
     }
     if let Some(i) = f.inertia_kg_cm2 {
-        check_finite(&format!("aviator.{name}.inertia_kg_cm2"), &i)?;
+        check_inertia(&format!("aviator.{name}.inertia_kg_cm2"), &i)?;
         s.inertia_kg_cm2 = i;
     }
     Ok(())
@@ -203,27 +247,58 @@ fn apply_assumptions(s: &mut Assumptions, a: &AssumptionsFile) -> Result<(), Str
     if let Some(v) = a.neck_inertia {
         s.neck_inertia = v;
     }
+    let old = [&a.beta_theta_n, &a.beta_phi_n, &a.beta_phi_h];
+    for ((old_key, new_key), value) in RENAMED_KEYS.iter().zip(old) {
+        if value.is_some() {
+            return Err(format!(
+                "assumptions.{old_key} is no longer read (it was in N*m/rad): give \
+                 assumptions.{new_key}, in N*cm/rad (100 times the old value)"
+            ));
+        }
+    }
     for (name, src, dst) in [
-        ("beta_theta_n", a.beta_theta_n, &mut s.beta_theta_n),
-        ("beta_phi_n", a.beta_phi_n, &mut s.beta_phi_n),
-        ("beta_phi_h", a.beta_phi_h, &mut s.beta_phi_h),
-        ("gravity", a.gravity, &mut s.gravity),
+        (
+            "beta_theta_n_n_cm_per_rad",
+            a.beta_theta_n_n_cm_per_rad,
+            &mut s.beta_theta_n,
+        ),
+        (
+            "beta_phi_n_n_cm_per_rad",
+            a.beta_phi_n_n_cm_per_rad,
+            &mut s.beta_phi_n,
+        ),
+        (
+            "beta_phi_h_n_cm_per_rad",
+            a.beta_phi_h_n_cm_per_rad,
+            &mut s.beta_phi_h,
+        ),
     ] {
         if let Some(v) = src {
-            if !(v.is_finite() && v >= 0.0) {
+            if !(v.is_finite() && (0.0..=MAX_SPRING_N_CM_PER_RAD).contains(&v)) {
                 return Err(format!(
-                    "assumptions.{name} must be finite and >= 0, found {v}"
-                ));
-            }
-            if name == "gravity" && v > MAX_GRAVITY_M_S2 {
-                return Err(format!(
-                    "assumptions.gravity = {} m/s^2 is beyond {MAX_GRAVITY_M_S2} m/s^2 (about \
-                     100 g): not a posture this small-vibration model describes",
+                    "assumptions.{name} must be between 0 and {} N*cm/rad, found {} N*cm/rad",
+                    readable(MAX_SPRING_N_CM_PER_RAD),
                     readable(v)
                 ));
             }
-            *dst = v;
+            *dst = n_cm_to_n_m(v);
         }
+    }
+    if let Some(v) = a.gravity_m_s2 {
+        if !(v.is_finite() && v >= 0.0) {
+            return Err(format!(
+                "assumptions.gravity_m_s2 must be finite and >= 0, found {} m/s^2",
+                readable(v)
+            ));
+        }
+        if v > MAX_GRAVITY_M_S2 {
+            return Err(format!(
+                "assumptions.gravity_m_s2 = {} m/s^2 is beyond {MAX_GRAVITY_M_S2} m/s^2 (about \
+                 100 g): not a posture this small-vibration model describes",
+                readable(v)
+            ));
+        }
+        s.gravity = v;
     }
     Ok(())
 }
@@ -246,11 +321,7 @@ fn apply_aviator(av: &mut Aviator, f: &AviatorFile) -> Result<(), String> {
 /// `[helmets.<name>]`: one of Table 6's helmets.
 fn apply_helmet(slot: &mut Helmet, h: &HelmetFile, name: &str) -> Result<(), String> {
     if let Some(m) = h.mass_kg {
-        if !(m.is_finite() && m > 0.0) {
-            return Err(format!(
-                "helmets.{name}.mass_kg must be positive, found {m}"
-            ));
-        }
+        check_mass(&format!("helmets.{name}.mass_kg"), m)?;
         slot.mass_kg = m;
     }
     if let Some(c) = h.cg_cm {
@@ -258,7 +329,7 @@ fn apply_helmet(slot: &mut Helmet, h: &HelmetFile, name: &str) -> Result<(), Str
         slot.cg_cm = c;
     }
     if let Some(i) = h.inertia_kg_cm2 {
-        check_finite(&format!("helmets.{name}.inertia_kg_cm2"), &i)?;
+        check_inertia(&format!("helmets.{name}.inertia_kg_cm2"), &i)?;
         slot.inertia_kg_cm2 = i;
     }
     Ok(())
@@ -278,7 +349,7 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("gravity = 1e308 m/s^2 is beyond 1000 m/s^2"),
+            e.contains("gravity_m_s2 = 1e308 m/s^2 is beyond 1000 m/s^2"),
             "{e}"
         );
         assert!(
@@ -306,15 +377,45 @@ mod tests {
                 "{file}: {e}"
             );
         }
-        assert_eq!(readable(1e308), "1e308");
-        assert_eq!(readable(12.5), "12.5");
+        for (file, field) in [
+            ("[aviator.head]\nmass_kg = 1e300\n", "aviator.head.mass_kg"),
+            (
+                "[helmets.center]\nmass_kg = 1e200\n",
+                "helmets.center.mass_kg",
+            ),
+            (
+                "[aviator.head]\ninertia_kg_cm2 = [1e308, 1, 1]\n",
+                "aviator.head.inertia_kg_cm2",
+            ),
+            (
+                "[assumptions]\nbeta_theta_n_n_cm_per_rad = 1e300\n",
+                "assumptions.beta_theta_n_n_cm_per_rad",
+            ),
+        ] {
+            let e = parse(file).unwrap_err().to_string();
+            assert!(e.contains(field) && !e.contains("000000"), "{file}: {e}");
+        }
     }
 
     #[test]
     fn overrides_apply_and_mistakes_are_named() {
-        let i =
-            parse("[assumptions]\nbeta_theta_n = 30.0\n[helmets.front]\nmass_kg = 2.5\n").unwrap();
-        assert_eq!(i.assumptions.beta_theta_n, 30.0);
+        let i = parse(
+            "[assumptions]\nbeta_theta_n_n_cm_per_rad = 3000.0\ngravity_m_s2 = 9.0\n\
+             [helmets.front]\nmass_kg = 2.5\n",
+        )
+        .unwrap();
+        assert!(
+            (i.assumptions.beta_theta_n - 30.0).abs() < 1e-12,
+            "N*cm/rad in, N*m/rad inside"
+        );
+        assert_eq!(i.assumptions.gravity, 9.0);
+        assert_eq!(
+            parse("[assumptions]\ngravity = 9.5\n")
+                .unwrap()
+                .assumptions
+                .gravity,
+            9.5
+        );
         assert_eq!(i.helmet(HelmetCase::Front).mass_kg, 2.5);
         assert!(parse("[aviator.head]\nmass_kg = -4.0\n")
             .unwrap_err()
@@ -332,6 +433,19 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("invalid parameter file"));
+    }
+
+    #[test]
+    fn keys_whose_unit_changed_are_refused_naming_the_new_key() {
+        for (old, new) in RENAMED_KEYS {
+            let e = parse(&format!("[assumptions]\n{old} = 20.0\n"))
+                .unwrap_err()
+                .to_string();
+            assert!(
+                e.contains(&format!("assumptions.{new}")) && e.contains("N*m/rad"),
+                "{e}"
+            );
+        }
     }
 
     #[test]

@@ -17,6 +17,7 @@ pub mod output;
 pub mod plot;
 pub mod report;
 pub mod table;
+pub mod units;
 
 use std::ffi::OsString;
 

@@ -95,7 +95,7 @@ fn cases_and_statics_with_csv_and_json() {
         .arg("statics")
         .assert()
         .success()
-        .stdout(predicate::str::contains("printed_static_N_cm"));
+        .stdout(predicate::str::contains("printed_static_n_cm_per_rad"));
 }
 
 #[test]
@@ -126,7 +126,7 @@ fn modes_frf_and_their_errors() {
             "frf",
             "--case",
             "side",
-            "--input",
+            "--channel",
             "y",
             "--points",
             "20",
@@ -143,7 +143,7 @@ fn modes_frf_and_their_errors() {
         .code(1)
         .stderr(predicate::str::contains("frequencies out of order"));
     headneck()
-        .args(["frf", "--input", "w"])
+        .args(["frf", "--channel", "w"])
         .assert()
         .code(1)
         .stderr(predicate::str::contains("unknown excitation channel"));
@@ -157,7 +157,7 @@ fn simulate_spectra_and_bad_records() {
         .args([
             "simulate",
             "--sine",
-            "0.1",
+            "0.1g",
             "--duration",
             "0.5",
             "--step",
@@ -213,10 +213,12 @@ fn simulate_spectra_and_bad_records() {
     let rec = d.join("xy.csv");
     std::fs::write(&rec, "time,input\n0,1\n").unwrap();
     headneck()
-        .args(["spectra", "--input", rec.to_str().unwrap()])
+        .args(["spectra", "--record", rec.to_str().unwrap()])
         .assert()
         .code(1)
-        .stderr(predicate::str::contains("expected 3 columns"));
+        .stderr(predicate::str::contains(
+            "has no output column: name it with --output-column",
+        ));
 }
 
 #[test]
@@ -393,14 +395,14 @@ fn out_of_range_options_are_errors() {
         "--damping must be a modal damping ratio",
     );
     fails(
-        &["simulate", "--sine", "0.1", "--model", "1dof"],
+        &["simulate", "--sine", "0.1g", "--model", "1dof"],
         "--model must be 4dof",
     );
     fails(
         &[
             "simulate",
             "--sine",
-            "0.1",
+            "0.1g",
             "--duration",
             "1e4",
             "--step",
@@ -419,7 +421,7 @@ fn out_of_range_options_are_errors() {
     fails(
         &[
             "spectra",
-            "--input",
+            "--record",
             rec.to_str().unwrap(),
             "--segment",
             "16",
@@ -428,7 +430,7 @@ fn out_of_range_options_are_errors() {
     );
     std::fs::write(&rec, "time,input,output\n0.2,1,1\n0.1,1,1\n0,1,1\n").unwrap();
     fails(
-        &["spectra", "--input", rec.to_str().unwrap()],
+        &["spectra", "--record", rec.to_str().unwrap()],
         "times must increase",
     );
 }
@@ -518,13 +520,13 @@ fn json_of_every_subcommand_that_writes_it_parses_and_matches_its_csv() {
         &[
             "simulate",
             "--sine",
-            "0.1",
+            "0.1g",
             "--duration",
             "0.2",
             "--step",
             "0.01",
         ],
-        &["spectra", "--input", rec, "--segment", "256"],
+        &["spectra", "--record", rec, "--segment", "256"],
         &["oneeq"],
     ];
     for args in runs {
@@ -547,7 +549,7 @@ fn spectra_of_y_equal_2x_is_a_gain_of_2_with_coherence_1() {
     headneck()
         .args([
             "spectra",
-            "--input",
+            "--record",
             rec.to_str().unwrap(),
             "--segment",
             "256",
@@ -556,13 +558,13 @@ fn spectra_of_y_equal_2x_is_a_gain_of_2_with_coherence_1() {
         .success()
         // (2048 - 256) / 128 + 1 segments with 50% overlap.
         .stdout(predicate::str::contains(
-            "15 segments of 256 samples, fs = 100.000 Hz",
+            "15 segments of 256 samples, fs = 100 Hz",
         ));
     let rows = json_rows(
         &d,
         &[
             "spectra",
-            "--input",
+            "--record",
             rec.to_str().unwrap(),
             "--segment",
             "256",
@@ -574,7 +576,7 @@ fn spectra_of_y_equal_2x_is_a_gain_of_2_with_coherence_1() {
     // has power (every bin but DC, whose mean is removed); the printed 5 and 4 digits.
     let mut checked = 0;
     for r in &rows {
-        if f(r, "frequency_hz") == 0.0 || f(r, "sxx") == 0.0 {
+        if f(r, "frequency_hz") == 0.0 || f(r, "sxx_per_hz") == 0.0 {
             continue;
         }
         assert!((f(r, "h1_mag") - 2.0).abs() < 1e-4, "{r:?}");
@@ -583,7 +585,10 @@ fn spectra_of_y_equal_2x_is_a_gain_of_2_with_coherence_1() {
             "{r:?}"
         );
         assert!((f(r, "coherence") - 1.0).abs() < 1e-4, "{r:?}");
-        assert!((f(r, "syy") / f(r, "sxx") - 4.0).abs() < 1e-4, "{r:?}");
+        assert!(
+            (f(r, "syy_per_hz") / f(r, "sxx_per_hz") - 4.0).abs() < 1e-4,
+            "{r:?}"
+        );
         checked += 1;
     }
     assert!(checked >= 120, "{checked} bins checked");
@@ -604,7 +609,15 @@ fn the_6dof_model_runs_from_the_command_line() {
     let rows = json_rows(
         &d,
         &[
-            "frf", "--case", "side", "--model", "6dof", "--input", "y", "--points", "8",
+            "frf",
+            "--case",
+            "side",
+            "--model",
+            "6dof",
+            "--channel",
+            "y",
+            "--points",
+            "8",
         ],
     );
     assert_eq!(rows.len(), 8);
@@ -648,7 +661,7 @@ fn a_parameter_file_changes_the_output_as_predicted() {
     std::fs::write(&no_gravity, "[assumptions]\ngravity = 0.0\n").unwrap();
     let statics = json_rows(&d, &["statics"]);
     let g_n_cm = statics.iter().find(|r| r["case"] == "center").unwrap()
-        ["stability_threshold_1dof_N_cm"]
+        ["stability_threshold_1dof_n_cm_per_rad"]
         .as_f64()
         .unwrap();
     let natural_hz = |params: Option<&std::path::Path>| {

@@ -92,17 +92,32 @@ fn an_accepted_fit_writes_its_estimates_as_csv_and_json() {
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&csv).unwrap();
-    assert!(
-        text.starts_with("quantity,value,std_error,unit\n"),
+    let mut lines = text.lines();
+    let header: Vec<&str> = lines.next().unwrap().split(',').collect();
+    assert_eq!(
+        header,
+        [
+            "beta_theta_h_n_cm_per_rad",
+            "beta_theta_h_std_n_cm_per_rad",
+            "zeta",
+            "zeta_std",
+            "input_gain",
+            "input_gain_std",
+            "resonance_hz",
+            "resonance_std_hz",
+            "correlation_beta_zeta",
+            "r_squared"
+        ],
         "{text}"
     );
-    let beta = text
-        .lines()
-        .find(|l| l.starts_with("beta_theta_h,"))
-        .unwrap();
-    let v: f64 = beta.split(',').nth(1).unwrap().parse().unwrap();
-    assert!((v - 3848.5).abs() < 0.1, "{beta}");
-    assert!(beta.ends_with(",N*cm/rad"), "{beta}");
+    let row: Vec<f64> = lines
+        .next()
+        .unwrap()
+        .split(',')
+        .map(|c| c.parse().unwrap())
+        .collect();
+    assert!((row[0] - 3848.5).abs() < 0.1, "{text}");
+    assert!(lines.next().is_none(), "one row: {text}");
     let j = std::fs::read_to_string(&json).unwrap();
     assert!(j.contains("\"r_squared\"") && !j.contains("NaN"), "{j}");
     // A poor fit writes nothing.

@@ -105,8 +105,8 @@ fn spectra_accepts_times_rounded_to_microseconds_and_names_bad_lines() {
         text.push_str(&format!("{t:.6},{x},{}\n", 2.0 * x));
     }
     let p = record("rounded.csv", &text);
-    let stdout = succeeds(&["spectra", "--input", p.to_str().unwrap()]);
-    assert!(stdout.contains("fs = 1024.000 Hz"), "{stdout}");
+    let stdout = succeeds(&["spectra", "--record", p.to_str().unwrap()]);
+    assert!(stdout.contains("fs = 1024 Hz"), "{stdout}");
     // Every row: |H1| = 2 and coherence 1 (y = 2x exactly).
     let rows: Vec<Vec<f64>> = stdout
         .lines()
@@ -124,13 +124,13 @@ fn spectra_accepts_times_rounded_to_microseconds_and_names_bad_lines() {
     }
 
     let nan = record("nan.csv", "time,input,output\n0,1,1\nnan,1,1\n0.2,1,1\n");
-    refused(&["spectra", "--input", nan.to_str().unwrap()], "line 3");
+    refused(&["spectra", "--record", nan.to_str().unwrap()], "line 3");
     let back = record(
         "back.csv",
         "# a comment\ntime,input,output\n0,1,1\n0.1,1,1\n0.05,1,1\n",
     );
     refused(
-        &["spectra", "--input", back.to_str().unwrap()],
+        &["spectra", "--record", back.to_str().unwrap()],
         "line 5: times must increase",
     );
     for p in [p, nan, back] {
@@ -181,7 +181,7 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
     // What modes and frf refuse (beta below the gravitational stiffness), simulate refuses too.
     refused(
         &[
-            "simulate", "--case", "center", "--sine", "0.5", "--beta", "100",
+            "simulate", "--case", "center", "--sine", "0.5g", "--beta", "100",
         ],
         "the static equilibrium a simulation would start from is unstable (raise --beta)",
     );
@@ -191,7 +191,7 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
         "--case",
         "center",
         "--sine",
-        "1e3",
+        "1e3g",
         "--duration",
         "0.5",
     ]);
@@ -205,7 +205,7 @@ fn simulate_refuses_an_unstable_start_and_warns_outside_the_small_angle_range() 
         "--case",
         "front",
         "--sine",
-        "0.001",
+        "0.001g",
         "--frequency",
         "2",
         "--duration",
@@ -222,7 +222,7 @@ fn messages_name_the_flags_the_user_typed() {
             "--case",
             "center",
             "--sine",
-            "0.1",
+            "0.1g",
             "--duration",
             "-1",
         ],
@@ -234,7 +234,7 @@ fn messages_name_the_flags_the_user_typed() {
             "--case",
             "center",
             "--sine",
-            "0.1",
+            "0.1g",
             "--duration",
             "1e9",
         ],
@@ -246,6 +246,6 @@ fn messages_name_the_flags_the_user_typed() {
     );
     refused(
         &["fit", "--data", fixture, "--band-low", "1000"],
-        "--band-low 1000 Hz leaves 0 of the data's 97 points (the data end at 25 Hz)",
+        "--band-low 1000 Hz leaves 0 of the data's 97 points (the data cover 1 to 25 Hz)",
     );
 }

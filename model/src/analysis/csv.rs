@@ -3,7 +3,11 @@
 //!
 //! # Format
 //!
-//! * A leading byte-order mark is dropped; `\n` and `\r\n` line endings are accepted.
+//! * Byte-order marks (U+FEFF) at the start of a line are dropped, wherever the line is (an
+//!   editor may write one after a comment, or concatenated files carry one each); `\n` and
+//!   `\r\n` line endings are accepted. A header that still does not match is shown with its
+//!   invisible characters escaped (`\u{200b}`), so the "found" text never looks like the
+//!   expected one.
 //! * Blank lines and comment lines (first non-blank character `#`) are skipped anywhere.
 //! * The first other line is the **header**: it names the columns, with their units in the
 //!   names where they have any (`time_s`, `acceleration_m_s2`, `frequency_hz`), because CSV
@@ -47,6 +51,19 @@ impl<'a> Columns<'a> {
             exact: false,
         }
     }
+
+    /// A header of any names, as many as it has (at least one): for readers that pick their
+    /// columns by name ([`NumericTable::column`]). It is `described(&[])`.
+    pub const fn any() -> Self {
+        Columns {
+            names: &[],
+            exact: false,
+        }
+    }
+
+    fn is_any(&self) -> bool {
+        !self.exact && self.names.is_empty()
+    }
 }
 
 /// A numeric table read by [`read_numeric_csv`], stored by column.
@@ -72,6 +89,35 @@ impl NumericTable {
     pub fn is_empty(&self) -> bool {
         self.lines.is_empty()
     }
+
+    /// The index of the column `name` (case-insensitive), if the header has it.
+    pub fn index_of(&self, name: &str) -> Option<usize> {
+        self.header
+            .iter()
+            .position(|h| h.eq_ignore_ascii_case(name))
+    }
+
+    /// The values of the column `name` (case-insensitive), if the header has it.
+    pub fn column(&self, name: &str) -> Option<&[f64]> {
+        self.index_of(name).map(|i| self.columns[i].as_slice())
+    }
+}
+
+/// `text` with its invisible characters (controls, zero-width and format characters such as
+/// U+FEFF or U+200B, non-breaking spaces) written as `\u{...}` escapes, for messages that
+/// quote a line: two headers that print alike but differ must not look the same.
+pub fn visible(text: &str) -> String {
+    text.chars()
+        .map(|c| {
+            let invisible = c.is_control()
+                || matches!(c, '\u{00a0}' | '\u{00ad}' | '\u{200b}'..='\u{200f}' | '\u{2028}'..='\u{202f}' | '\u{2060}'..='\u{206f}' | '\u{feff}');
+            if invisible {
+                format!("\\u{{{:x}}}", c as u32)
+            } else {
+                c.to_string()
+            }
+        })
+        .collect()
 }
 
 /// What is wrong with a CSV text (the line is in [`CsvError`]).
@@ -173,10 +219,15 @@ impl fmt::Display for CsvErrorKind {
             CsvErrorKind::HeaderIsData { expected, found } => write!(
                 f,
                 "expected a header line naming the columns `{expected}`, found the numbers \
-                 `{found}`"
+                 `{}`",
+                visible(found)
             ),
             CsvErrorKind::HeaderMismatch { expected, found } => {
-                write!(f, "expected the header `{expected}`, found `{found}`")
+                write!(
+                    f,
+                    "expected the header `{expected}`, found `{}`",
+                    visible(found)
+                )
             }
             CsvErrorKind::Delimiter { found } => {
                 let name = if *found == ';' { "semicolons" } else { "tabs" };
@@ -228,7 +279,6 @@ impl std::error::Error for CsvError {
 /// Reads a numeric table in the format of the module documentation, with the columns
 /// `columns`. The table may have no data rows; the caller checks how many it needs.
 pub fn read_numeric_csv(text: &str, columns: &Columns) -> Result<NumericTable, CsvError> {
-    let text = text.strip_prefix('\u{feff}').unwrap_or(text);
     let mut lines = content_lines(text);
     let Some((header_line, header)) = lines.next() else {
         let kind = CsvErrorKind::MissingHeader {
@@ -238,9 +288,9 @@ pub fn read_numeric_csv(text: &str, columns: &Columns) -> Result<NumericTable, C
     };
     let header = read_header(header_line, header, columns)?;
     let mut table = NumericTable {
+        columns: vec![Vec::new(); header.len()],
         header,
         header_line,
-        columns: vec![Vec::new(); columns.names.len()],
         lines: Vec::new(),
     };
     for (line, content) in lines {
@@ -257,7 +307,10 @@ pub fn read_numeric_csv(text: &str, columns: &Columns) -> Result<NumericTable, C
 fn content_lines(text: &str) -> impl Iterator<Item = (usize, &str)> {
     text.lines()
         .enumerate()
-        .map(|(i, raw)| (i + 1, raw.trim()))
+        .map(|(i, raw)| {
+            let content = raw.trim().trim_start_matches('\u{feff}').trim();
+            (i + 1, content)
+        })
         .filter(|(_, c)| !c.is_empty() && !c.starts_with('#'))
 }
 
@@ -270,6 +323,14 @@ fn wrong_delimiter(content: &str, expected: usize) -> Option<char> {
     [';', '\t'].into_iter().find(|d| content.contains(*d))
 }
 
+/// [`wrong_delimiter`] for a header of unknown width: a single field holding `;` or a tab.
+fn wrong_delimiter_any(content: &str) -> Option<char> {
+    if content.contains(',') {
+        return None;
+    }
+    [';', '\t'].into_iter().find(|d| content.contains(*d))
+}
+
 fn split(content: &str) -> Vec<&str> {
     content.split(',').map(str::trim).collect()
 }
@@ -277,7 +338,12 @@ fn split(content: &str) -> Vec<&str> {
 /// Checks the header line against `columns` and returns its names.
 fn read_header(line: usize, content: &str, columns: &Columns) -> Result<Vec<String>, CsvError> {
     let expected = columns.names.join(",");
-    if let Some(found) = wrong_delimiter(content, columns.names.len()) {
+    let delimiter = if columns.is_any() {
+        wrong_delimiter_any(content)
+    } else {
+        wrong_delimiter(content, columns.names.len())
+    };
+    if let Some(found) = delimiter {
         return Err(CsvError::new(line, CsvErrorKind::Delimiter { found }));
     }
     let names = split(content);
@@ -298,6 +364,14 @@ fn read_header(line: usize, content: &str, columns: &Columns) -> Result<Vec<Stri
                 line,
                 CsvErrorKind::HeaderMismatch { expected, found },
             ));
+        }
+    } else if columns.is_any() {
+        if let Some(empty) = names.iter().position(|n| n.is_empty()) {
+            let kind = CsvErrorKind::HeaderMismatch {
+                expected: format!("a name for every column (column {} has none)", empty + 1),
+                found: content.to_string(),
+            };
+            return Err(CsvError::new(line, kind));
         }
     } else if names.len() != columns.names.len() {
         let kind = CsvErrorKind::FieldCount {
@@ -323,7 +397,11 @@ fn read_row(
             Some(found) => CsvErrorKind::Delimiter { found },
             None => CsvErrorKind::FieldCount {
                 expected: header.len(),
-                names: columns.names.join(", "),
+                names: if columns.is_any() {
+                    header.join(", ")
+                } else {
+                    columns.names.join(", ")
+                },
                 found: fields.len(),
             },
         };
@@ -409,6 +487,39 @@ mod tests {
             e.to_string().starts_with("line 2: expected a header"),
             "{e}"
         );
+    }
+
+    #[test]
+    fn byte_order_marks_anywhere_at_a_line_start_are_dropped_and_invisibles_shown() {
+        let c = Columns::exact(&["frequency_hz", "real", "imag"]);
+        for text in [
+            "\u{feff}\u{feff}frequency_hz,real,imag\n1,2,3\n",
+            "# comment\n\u{feff}frequency_hz,real,imag\n1,2,3\n",
+        ] {
+            assert_eq!(read_numeric_csv(text, &c).unwrap().rows(), 1, "{text:?}");
+        }
+        let e = read_numeric_csv("\u{200b}frequency_hz,real,imag\n1,2,3\n", &c).unwrap_err();
+        assert!(
+            e.to_string()
+                .contains("found `\\u{200b}frequency_hz,real,imag`"),
+            "{e}"
+        );
+    }
+
+    #[test]
+    fn any_header_is_read_by_name() {
+        let t = read_numeric_csv("time_s, X ,y\n0,1,2\n0.1,3,4\n", &Columns::any()).unwrap();
+        assert_eq!(t.column("x"), Some(&[1.0, 3.0][..]));
+        assert_eq!(t.index_of("Y"), Some(2));
+        assert!(t.column("z").is_none());
+        let e = read_numeric_csv("t;x;y\n", &Columns::any()).unwrap_err();
+        assert_eq!(e.kind, CsvErrorKind::Delimiter { found: ';' });
+        let e = read_numeric_csv("t,x\n0,1,2\n", &Columns::any()).unwrap_err();
+        assert!(
+            e.to_string().contains("expected 2 columns (t, x), found 3"),
+            "{e}"
+        );
+        assert!(read_numeric_csv("t,,y\n", &Columns::any()).is_err());
     }
 
     #[test]

@@ -15,11 +15,11 @@ pub fn table(inp: &Inputs) -> Result<Table, CliError> {
         "cg_x_cm",
         "cg_y_cm",
         "cg_z_cm",
-        "L_H_cm",
-        "theta_H0_deg",
-        "phi_H0_deg",
-        "Iyy_cg_kg_cm2",
-        "Iyy_P_kg_cm2",
+        "l_h_cm",
+        "theta_h0_deg",
+        "phi_h0_deg",
+        "iyy_cg_kg_cm2",
+        "iyy_p_kg_cm2",
     ]);
     for c in HelmetCase::ALL {
         let p = inp.case_properties(c)?;

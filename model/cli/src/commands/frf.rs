@@ -5,10 +5,11 @@ use model::analysis::frf::{components, linear_grid};
 use thesis::study::{case_response, CaseResponse, Inputs, Peak, StudyError};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, damping_ratio, spring_of};
+use super::{case_named, damping_ratio, refuse_old_input, spring_of};
 use crate::args::FrfArgs;
 use crate::output::write_files;
 use crate::table::{num, Table};
+use crate::units::{quantity, readable, Dimension};
 use crate::CliError;
 
 /// The most frequencies a run computes (a bound on memory and time).
@@ -16,10 +17,11 @@ const MAX_POINTS: usize = 1_000_000;
 
 /// Runs `frf`.
 pub fn run(a: &FrfArgs, inp: &Inputs) -> Result<String, CliError> {
+    refuse_old_input(&a.old_input, "--channel")?;
     check(a)?;
     let case = case_named(&a.case.case)?;
     let model = a.case.model.0;
-    let axis = model.axis_named(&a.input)?;
+    let axis = model.axis_named(&a.channel)?;
     let spring = spring_of(&a.case)?;
     let grid = linear_grid(a.from, a.to, a.points);
     let r =
@@ -40,7 +42,8 @@ fn check(a: &FrfArgs) -> Result<(), CliError> {
     if !(a.from.is_finite() && a.to.is_finite() && a.from > 0.0 && a.to > a.from) {
         return Err(CliError::msg(format!(
             "frequencies out of order: need 0 < --from < --to, got --from {} --to {}",
-            a.from, a.to
+            quantity(a.from, Dimension::Frequency),
+            quantity(a.to, Dimension::Frequency)
         )));
     }
     damping_ratio(a.damping)?;
@@ -53,13 +56,19 @@ fn check(a: &FrfArgs) -> Result<(), CliError> {
     Ok(())
 }
 
-/// Per frequency: every coordinate's response (magnitude, phase, real and imaginary part) and
-/// the head's transmissibility.
+/// Per frequency: every coordinate's response to the base acceleration (magnitude, phase,
+/// real and imaginary part; every coordinate is an angle, so rad per m/s^2) and the head's
+/// transmissibility. `fit --data` reads the `theta_h_re_*`/`theta_h_im_*` columns.
 fn table(r: &CaseResponse) -> Table {
     let mut header = vec!["frequency_hz".to_string()];
     for n in &r.coordinate_names {
-        for part in ["mag", "phase_deg", "re", "im"] {
-            header.push(format!("{n}_{part}"));
+        for part in ["mag", "phase", "re", "im"] {
+            let unit = if part == "phase" {
+                "deg"
+            } else {
+                "rad_per_m_s2"
+            };
+            header.push(format!("{n}_{part}_{unit}"));
         }
     }
     header.extend([
@@ -84,21 +93,29 @@ fn table(r: &CaseResponse) -> Table {
 
 /// The run and its two peaks.
 fn summary(a: &FrfArgs, r: &CaseResponse) -> String {
-    let show = |p: Option<Peak>| p.map_or((0.0, f64::NAN), |p| (p.value, p.frequency_hz));
-    let (vpk, fpk) = show(r.head_flexion_peak());
-    let (vt, ft) = show(r.transmissibility_peak());
+    let show = |p: Option<Peak>, unit: &str| {
+        p.map_or("none in the band".to_string(), |p| {
+            format!(
+                "{}{unit} at {} Hz",
+                readable(p.value),
+                readable(p.frequency_hz)
+            )
+        })
+    };
     let axis = r.axis.name();
     format!(
-        "case {}, beta_thetaH {:.2} N cm/rad, damping {:.2}, input {axis}\n\
-         theta_H response peak: {vpk:.4e} rad/(m/s^2) at {fpk:.3} Hz\n\
-         head {axis} transmissibility peak: {vt:.4} at {ft:.3} Hz\n\
+        "case {}, beta_thetaH {}, damping ratio {}, channel {axis}\n\
+         theta_H response peak: {}\n\
+         head {axis} transmissibility peak: {}\n\
          {} frequencies from {} to {} Hz{}\n",
         r.case.name(),
-        n_m_to_n_cm(r.beta),
-        r.damping_ratio,
+        quantity(n_m_to_n_cm(r.beta), Dimension::RotationalStiffness),
+        readable(r.damping_ratio),
+        show(r.head_flexion_peak(), " rad/(m/s^2)"),
+        show(r.transmissibility_peak(), ""),
         a.points,
-        a.from,
-        a.to,
+        readable(a.from),
+        readable(a.to),
         if a.out.csv.is_some() || a.out.json.is_some() {
             " (full table written)"
         } else {

@@ -7,6 +7,7 @@ use super::{case_named, damping_ratio, spring_of};
 use crate::args::ModesArgs;
 use crate::output::emit;
 use crate::table::{num, Table};
+use crate::units::{quantity, readable, Dimension::RotationalStiffness};
 use crate::CliError;
 
 /// Runs `modes`.
@@ -14,21 +15,20 @@ pub fn run(a: &ModesArgs, inp: &Inputs) -> Result<String, CliError> {
     let damping = damping_ratio(a.damping)?;
     let case = case_named(&a.case.case)?;
     let m = case_modes(inp, case, a.case.model.0, spring_of(&a.case)?, damping)?;
+    let threshold = quantity(n_m_to_n_cm(m.threshold), RotationalStiffness);
     let head = format!(
-        "case {}, {:?} model, beta_thetaH = {:.2} N cm/rad (stable for beta > {:.2} N cm/rad)\n",
+        "case {}, {} model, beta_thetaH = {} (stable for beta > {threshold})\n",
         case.name(),
-        m.model,
-        n_m_to_n_cm(m.beta),
-        n_m_to_n_cm(m.threshold)
+        m.model.name(),
+        quantity(n_m_to_n_cm(m.beta), RotationalStiffness),
     );
     if let Some(u) = m.point.unstable.first() {
         return Err(CliError::msg(format!(
-            "{head}the operating point is unstable: mode {} has omega^2 = {:.4e} 1/s^2 (dominated by {}); \
-             raise --beta above {:.2} N cm/rad",
+            "{head}the operating point is unstable: mode {} has omega^2 = {} 1/s^2 (dominated by \
+             {}); raise --beta above {threshold}",
             u.mode,
-            u.eigenvalue,
+            readable(u.eigenvalue),
             u.dominant,
-            n_m_to_n_cm(m.threshold)
         )));
     }
     Ok(format!("{head}{}", emit(&table(&m), &a.out)?))

@@ -39,12 +39,12 @@ fn summary(rows: &[OneeqComparison]) -> Table {
     let mut t = Table::new(&[
         "case",
         "treatment",
-        "BTHETH",
+        "btheth_n_cm_per_rad",
         "formula_resonance_hz",
         "denom_sign_change_hz",
         "largest_im_at_hz",
         "consistent_stable",
-        "consistent_threshold_N_cm",
+        "consistent_threshold_n_cm_per_rad",
     ]);
     for c in rows {
         let row = &c.run.row;

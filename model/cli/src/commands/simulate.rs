@@ -4,12 +4,13 @@ use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationError, Si
 use model::analysis::spectra::band_limited_noise;
 use model::models::HeadNeck4;
 use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
-use thesis::units::{n_m_to_n_cm, STANDARD_GRAVITY};
+use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, spring_of};
+use super::{case_named, refuse_old_input, spring_of};
 use crate::args::SimulateArgs;
 use crate::output::{progress, read, write_files};
 use crate::table::Table;
+use crate::units::{quantity, readable, Dimension, STANDARD_GRAVITY_M_S2};
 use crate::CliError;
 
 /// The highest sampling rate of the random excitation, Hz: above the band of interest, and it
@@ -18,6 +19,7 @@ const MAX_RANDOM_RATE_HZ: f64 = 1000.0;
 
 /// Runs `simulate`.
 pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
+    refuse_old_input(&a.old_input, "--channel")?;
     if a.case.model.0 != ModelKind::FourDof {
         return Err(CliError::msg(
             "simulate runs the 4-DOF model (HeadNeck4): --model must be 4dof",
@@ -33,18 +35,18 @@ pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliErr
         StudyError::UnstableStart(_) => CliError::with_hint(e, "raise --beta"),
         e => CliError::from(e),
     })?;
-    write_files(&table(&h), &a.out)?;
+    write_files(&table(&h, &base), &a.out)?;
     let traj = &h.trajectory;
     Ok(format!(
-        "case {}, beta_thetaH {:.2} N cm/rad, {what}, {} s\n{} samples, {} steps accepted, {} rejected\n\
-         peak |theta_H - theta_H,eq| = {:.4e} rad (from rest in the static equilibrium)\n",
+        "case {}, beta_thetaH {}, {what}, {} s\n{} samples, {} steps accepted, {} rejected\n\
+         peak |theta_H - theta_H,eq| = {} rad (from rest in the static equilibrium)\n",
         case.name(),
-        n_m_to_n_cm(h.beta),
-        a.duration,
+        quantity(n_m_to_n_cm(h.beta), Dimension::RotationalStiffness),
+        readable(a.duration),
         traj.len(),
         traj.stats.accepted_steps,
         traj.stats.rejected_steps,
-        h.peak_deviation(HeadNeck4::Q_THETA_H)
+        readable(h.peak_deviation(HeadNeck4::Q_THETA_H))
     ) + &h
         .warnings()
         .iter()
@@ -60,16 +62,40 @@ fn options(a: &SimulateArgs) -> SimulationOptions {
     }
 }
 
-/// The time history: the coordinates and the head's acceleration.
-fn table(h: &TimeHistory) -> Table {
-    let mut t = Table::new(&[
-        "time_s", "theta_n", "phi_n", "theta_h", "phi_h", "head_ax", "head_ay", "head_az",
-    ]);
+/// The columns of the time history: the base acceleration of every channel (the excitation,
+/// so that the file feeds `spectra`), the coordinates and the head's acceleration.
+pub const COLUMNS: [&str; 11] = [
+    "time_s",
+    "base_ax_m_s2",
+    "base_ay_m_s2",
+    "base_az_m_s2",
+    "theta_n_rad",
+    "phi_n_rad",
+    "theta_h_rad",
+    "phi_h_rad",
+    "head_ax_m_s2",
+    "head_ay_m_s2",
+    "head_az_m_s2",
+];
+
+/// The time history: the base acceleration, the coordinates and the head's acceleration.
+fn table(h: &TimeHistory, base: &BaseMotion<3>) -> Table {
+    let mut t = Table::new(&COLUMNS);
     let traj = &h.trajectory;
     for k in 0..traj.len() {
         let q = traj.q[k];
         let acc = traj.outputs[k].acceleration;
-        let mut row = vec![format!("{:.5}", traj.time[k])];
+        // Nine digits: 1024 Hz and finer steps stay uniform to well below `spectra`'s
+        // spacing tolerance.
+        let mut row = vec![format!("{:.9}", traj.time[k])];
+        let b = base.at(traj.time[k]);
+        for c in [
+            HeadNeck4::CHANNEL_X,
+            HeadNeck4::CHANNEL_Y,
+            HeadNeck4::CHANNEL_Z,
+        ] {
+            row.push(format!("{:.6e}", b.acceleration[c]));
+        }
         for i in [
             HeadNeck4::Q_THETA_N,
             HeadNeck4::Q_PHI_N,
@@ -92,7 +118,7 @@ fn table(h: &TimeHistory) -> Table {
 
 /// The base motion of a `simulate` run and its description.
 pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError> {
-    let axis = ModelKind::FourDof.axis_named(&a.input)?;
+    let axis = ModelKind::FourDof.axis_named(&a.channel)?;
     let ch = <HeadNeck4 as CaseModel<4, 3, 6>>::channel(axis)
         .ok_or_else(|| CliError::msg(format!("HeadNeck4 has no channel along {}", axis.name())))?;
     options(a).validate().map_err(flag_error)?;
@@ -102,7 +128,8 @@ pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError
         .count();
     if given != 1 {
         return Err(CliError::msg(
-            "give exactly one excitation: --sine G, --random RMS or --record CSV",
+            "give exactly one excitation: --sine PEAK (with its unit: 0.5g or 4.9m/s^2), \
+             --random RMS (m/s^2) or --record FILE",
         ));
     }
     let channel = excitation(a)?;
@@ -129,7 +156,7 @@ fn flag_error(e: SimulationError) -> CliError {
             let reason = reason
                 .replace("t_end", "--duration")
                 .replace("output_step", "--step");
-            CliError::msg(format!("invalid {flag} {value} s: {reason}"))
+            CliError::msg(format!("invalid {flag} {} s: {reason}", readable(value)))
         }
         e => CliError::from_source(e),
     }
@@ -137,9 +164,8 @@ fn flag_error(e: SimulationError) -> CliError {
 
 /// The one excitation given: sine, random or record.
 fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
-    if let Some(g) = a.sine {
-        Channel::sine_acceleration(g * STANDARD_GRAVITY, a.frequency, 0.0)
-            .map_err(CliError::from_source)
+    if let Some(peak) = a.sine {
+        Channel::sine_acceleration(peak, a.frequency, 0.0).map_err(CliError::from_source)
     } else if let Some(rms) = a.random {
         let fs = (1.0 / a.step).min(MAX_RANDOM_RATE_HZ);
         let n = (a.duration * fs).ceil() as usize + 2;
@@ -154,7 +180,7 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
         Ok(Channel::Record(record))
     } else {
         Err(CliError::msg(
-            "give exactly one excitation: --sine G, --random RMS or --record CSV",
+            "give exactly one excitation: --sine PEAK, --random RMS or --record FILE",
         ))
     }
 }
@@ -169,9 +195,12 @@ fn check_overlap(path: &std::path::Path, r: &Record, duration: f64) -> Result<()
     };
     if start >= duration || end <= 0.0 {
         return Err(CliError::msg(format!(
-            "{}: the record covers t = {start} to {end} s, outside the simulated 0 to {duration} s \
+            "{}: the record covers t = {} to {} s, outside the simulated 0 to {} s \
              (--duration): the base would not move",
-            path.display()
+            path.display(),
+            readable(start),
+            readable(end),
+            readable(duration)
         )));
     }
     Ok(())
@@ -179,23 +208,34 @@ fn check_overlap(path: &std::path::Path, r: &Record, duration: f64) -> Result<()
 
 fn describe(a: &SimulateArgs, axis: Axis, channel: &Channel) -> String {
     let input = axis.name();
-    if let Some(g) = a.sine {
-        format!("{g} g sine at {} Hz in {input}", a.frequency)
+    if let Some(peak) = a.sine {
+        format!(
+            "{} m/s^2 ({} g) sine at {} Hz in {input}",
+            readable(peak),
+            readable(peak / STANDARD_GRAVITY_M_S2),
+            readable(a.frequency)
+        )
     } else if let Some(r) = a.random {
         format!(
-            "random {r} m/s^2 rms, {}-{} Hz, in {input}",
-            a.band_low, a.band_high
+            "random {} m/s^2 rms, {}-{} Hz, in {input}",
+            readable(r),
+            readable(a.band_low),
+            readable(a.band_high)
         )
     } else {
         let mut notes = Vec::new();
         if let Some((start, end)) = record_span(channel) {
             if start > 0.0 {
-                notes.push(format!("it starts at {start} s; zero acceleration before"));
+                notes.push(format!(
+                    "it starts at {} s; zero acceleration before",
+                    readable(start)
+                ));
             }
             if end < a.duration {
                 notes.push(format!(
-                    "it ends at {end} s; zero acceleration from there to {} s",
-                    a.duration
+                    "it ends at {} s; zero acceleration from there to {} s",
+                    readable(end),
+                    readable(a.duration)
                 ));
             }
         }

@@ -3,12 +3,14 @@
 
 use std::path::Path;
 
-use model::analysis::csv::{read_numeric_csv, Columns};
+use model::analysis::csv::{read_numeric_csv, Columns, NumericTable};
 use model::analysis::spectra::{cross_spectra, WelchOptions};
 
+use super::refuse_old_input;
 use crate::args::SpectraArgs;
 use crate::output::{emit, read};
 use crate::table::{num, Table};
+use crate::units::{readable, UNIT_SUFFIXES};
 use crate::CliError;
 
 /// A uniformly sampled input/output record.
@@ -27,19 +29,28 @@ const SPACING_TOLERANCE: f64 = 0.01;
 
 /// Runs `spectra`.
 pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
-    let s = parse(&a.input, &read(&a.input, "record")?)?;
-    let dt = sample_interval(&a.input, &s.time, &s.lines)?;
+    refuse_old_input(&a.old_input, "--record")?;
+    let path = a
+        .record
+        .as_deref()
+        .ok_or_else(|| CliError::msg("give the record: --record FILE"))?;
+    let (s, names) = parse(path, &read(path, "record")?, a)?;
+    let dt = sample_interval(path, &s.time, &s.lines)?;
     let sp = cross_spectra(&s.input, &s.output, 1.0 / dt, &WelchOptions::new(a.segment))
         .map_err(CliError::from_source)?;
-    let mut t = Table::new(&[
-        "frequency_hz",
-        "sxx",
-        "syy",
-        "h1_re",
-        "h1_im",
-        "h1_mag",
-        "coherence",
-    ]);
+    let (input_unit, output_unit) = (unit_of(&names.input), unit_of(&names.output));
+    let ratio = match (input_unit, output_unit) {
+        (Some(i), Some(o)) => format!("_{o}_per_{i}"),
+        _ => String::new(),
+    };
+    let sxx = format!("sxx{}", spectral_density_unit(input_unit));
+    let syy = format!("syy{}", spectral_density_unit(output_unit));
+    let (re, im, mag) = (
+        format!("h1_re{ratio}"),
+        format!("h1_im{ratio}"),
+        format!("h1_mag{ratio}"),
+    );
+    let mut t = Table::new(&["frequency_hz", &sxx, &syy, &re, &im, &mag, "coherence"]);
     for k in 0..sp.frequency.len() {
         t.push(vec![
             num(sp.frequency[k], 4),
@@ -52,30 +63,118 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
         ]);
     }
     Ok(format!(
-        "{} segments of {} samples, fs = {:.3} Hz\n{}",
+        "H1 of `{}` over `{}`: {} segments of {} samples, fs = {} Hz\n{}",
+        names.output,
+        names.input,
         sp.segments,
         a.segment,
-        1.0 / dt,
+        readable(1.0 / dt),
         emit(&t, &a.out)?
     ))
 }
 
-/// The three columns of the CSV (time, input, output), read by the library's one numeric CSV
-/// reader (`model::analysis::csv`: a header line naming the columns, `#` comments and blank
-/// lines skipped, line-numbered errors naming the file).
-fn parse(path: &Path, text: &str) -> Result<Samples, CliError> {
-    let table = read_numeric_csv(text, &Columns::described(&["time", "input", "output"]))
+/// The unit suffix a column name ends in (the longest of [`UNIT_SUFFIXES`]), without its
+/// leading `_`: `m_s2` for `base_ax_m_s2`.
+fn unit_of(name: &str) -> Option<&'static str> {
+    let lower = name.to_ascii_lowercase();
+    UNIT_SUFFIXES
+        .iter()
+        .filter(|s| lower.ends_with(*s))
+        .max_by_key(|s| s.len())
+        .map(|s| &s[1..])
+}
+
+/// The suffix of a power spectral density of a quantity in `unit`: `_m2_s4_per_hz` for m/s^2,
+/// `_rad2_per_hz` for rad; `_per_hz` alone when the column's unit is unknown.
+fn spectral_density_unit(unit: Option<&str>) -> String {
+    let squared = unit.map(|u| match u {
+        "m_s2" => "m2_s4".to_string(),
+        u if !u.contains('_') => format!("{u}2"),
+        u => format!("({u})2"),
+    });
+    match squared {
+        Some(u) => format!("_{u}_per_hz"),
+        None => "_per_hz".to_string(),
+    }
+}
+
+/// The columns a run reads.
+struct Names {
+    input: String,
+    output: String,
+}
+
+/// The time, input and output columns of the CSV, picked by name (`--time-column`,
+/// `--input-column`, `--output-column`, or the defaults that match `simulate --csv`), read by
+/// the library's one numeric CSV reader (`model::analysis::csv`: a header line naming the
+/// columns, `#` comments and blank lines skipped, line-numbered errors naming the file).
+fn parse(path: &Path, text: &str, a: &SpectraArgs) -> Result<(Samples, Names), CliError> {
+    let table = read_numeric_csv(text, &Columns::any())
         .map_err(|e| CliError::from_source(e.in_file(path.display().to_string())))?;
-    let [time, input, output]: [Vec<f64>; 3] = table
-        .columns
-        .try_into()
-        .map_err(|_| CliError::msg("the CSV reader returned other than 3 columns"))?;
-    Ok(Samples {
-        time,
-        input,
-        output,
-        lines: table.lines,
-    })
+    let header = table.header.join(",");
+    let missing = |what: &str, name: &str| {
+        CliError::msg(format!(
+            "{} line {}: the header `{header}` has no {what} column `{name}`",
+            path.display(),
+            table.header_line
+        ))
+    };
+    let by_position = |what: &str, k: usize, flag: &str| {
+        table.header.get(k).cloned().ok_or_else(|| {
+            CliError::msg(format!(
+                "{} line {}: the header `{header}` has no {what} column: name it with {flag}",
+                path.display(),
+                table.header_line
+            ))
+        })
+    };
+    let time = match &a.time_column {
+        Some(n) => n.clone(),
+        None if table.index_of("time_s").is_some() => "time_s".into(),
+        None => by_position("time", 0, "--time-column")?,
+    };
+    let input = match &a.input_column {
+        Some(n) => n.clone(),
+        None => {
+            default_input(&table).map_or_else(|| by_position("input", 1, "--input-column"), Ok)?
+        }
+    };
+    let output = match &a.output_column {
+        Some(n) => n.clone(),
+        None if table.index_of("theta_h_rad").is_some() => "theta_h_rad".into(),
+        None => by_position("output", 2, "--output-column")?,
+    };
+    let column = |what: &str, name: &str| {
+        table
+            .column(name)
+            .map(<[f64]>::to_vec)
+            .ok_or_else(|| missing(what, name))
+    };
+    let samples = Samples {
+        time: column("time", &time)?,
+        input: column("input", &input)?,
+        output: column("output", &output)?,
+        lines: table.lines.clone(),
+    };
+    Ok((samples, Names { input, output }))
+}
+
+/// simulate's excitation: the one `base_a*_m_s2` column that is not all zero.
+fn default_input(table: &NumericTable) -> Option<String> {
+    let moving: Vec<&String> = table
+        .header
+        .iter()
+        .zip(&table.columns)
+        .filter(|(h, c)| {
+            let h = h.to_ascii_lowercase();
+            h.starts_with("base_a") && h.ends_with("_m_s2") && c.iter().any(|v| *v != 0.0)
+        })
+        .map(|(h, _)| h)
+        .collect();
+    match moving.as_slice() {
+        [one] => Some((*one).clone()),
+        _ => None,
+    }
 }
 
 /// The record's sample interval, checked: at least two samples, increasing times, and every
@@ -90,11 +189,11 @@ fn sample_interval(path: &Path, t: &[f64], lines: &[usize]) -> Result<f64, CliEr
     let at = |k: usize| lines.get(k).copied().unwrap_or(k + 1);
     if let Some(k) = t.windows(2).position(|w| w[1] <= w[0]) {
         return Err(CliError::msg(format!(
-            "{} line {}: times must increase (time {} after {})",
+            "{} line {}: times must increase (time {} s after {} s)",
             path.display(),
             at(k + 1),
-            t[k + 1],
-            t[k]
+            readable(t[k + 1]),
+            readable(t[k])
         )));
     }
     let dt = (t[t.len() - 1] - t[0]) / (t.len() - 1) as f64;
@@ -104,10 +203,11 @@ fn sample_interval(path: &Path, t: &[f64], lines: &[usize]) -> Result<f64, CliEr
     {
         return Err(CliError::msg(format!(
             "{} line {}: samples are not uniformly spaced (interval {} s before this sample, \
-             mean {dt} s; at most {}% deviation is accepted)",
+             mean {} s; at most {}% deviation is accepted)",
             path.display(),
             at(k + 1),
-            t[k + 1] - t[k],
+            readable(t[k + 1] - t[k]),
+            readable(dt),
             SPACING_TOLERANCE * 100.0
         )));
     }

@@ -11,11 +11,11 @@ pub fn table(inp: &Inputs) -> Result<Table, CliError> {
     let mut t = Table::new(&[
         "case",
         "treatment",
-        "printed_static_N_cm",
-        "computed_static_N_cm",
-        "computed_4dof_N_cm",
-        "printed_dynamic_N_cm",
-        "stability_threshold_1dof_N_cm",
+        "printed_static_n_cm_per_rad",
+        "computed_static_n_cm_per_rad",
+        "computed_4dof_n_cm_per_rad",
+        "printed_dynamic_n_cm_per_rad",
+        "stability_threshold_1dof_n_cm_per_rad",
     ]);
     for r in statics_rows(inp)? {
         t.push(vec![

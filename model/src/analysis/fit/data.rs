@@ -127,6 +127,41 @@ pub fn read_frf_csv(text: &str) -> Result<MeasuredFrf, FitError> {
     measured_from_table(table)
 }
 
+/// Reads a measured frequency response from CSV text whose header names, among any others,
+/// the columns `frequency`, `real` and `imag` (case-insensitive): e.g. the
+/// `frequency_hz,theta_h_re_rad_per_m_s2,theta_h_im_rad_per_m_s2` of a computed response, or
+/// the H1 columns of an estimated one. The format and checks are [`read_frf_csv`]'s; a missing
+/// column is [`FitError::MissingColumn`].
+pub fn read_frf_csv_named(
+    text: &str,
+    frequency: &str,
+    real: &str,
+    imag: &str,
+) -> Result<MeasuredFrf, FitError> {
+    let table = read_numeric_csv(text, &Columns::any()).map_err(|e| match e.kind {
+        CsvErrorKind::NonFinite { .. } => FitError::MalformedRow {
+            line: e.line,
+            error: e,
+        },
+        _ => reader_error(e),
+    })?;
+    let mut picked = Vec::new();
+    for wanted in [frequency, real, imag] {
+        let Some(i) = table.index_of(wanted) else {
+            return Err(FitError::MissingColumn {
+                line: table.header_line,
+                wanted: wanted.to_string(),
+                found: table.header.join(","),
+            });
+        };
+        picked.push(table.columns[i].clone());
+    }
+    measured_from_table(NumericTable {
+        columns: picked,
+        ..table
+    })
+}
+
 /// The points of a table read with the columns [`CSV_HEADER`], checked row by row so that an
 /// error names the row's line.
 fn measured_from_table(table: NumericTable) -> Result<MeasuredFrf, FitError> {
@@ -167,10 +202,41 @@ fn reader_error(error: CsvError) -> FitError {
                 found: found.clone(),
             }
         }
-        CsvErrorKind::NonFinite { column, .. } => FitError::NonFiniteValue {
-            line,
-            column: CSV_HEADER[*column],
-        },
+        CsvErrorKind::NonFinite { column, .. } if *column < CSV_HEADER.len() => {
+            FitError::NonFiniteValue {
+                line,
+                column: CSV_HEADER[*column],
+            }
+        }
         _ => FitError::MalformedRow { line, error },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn named_columns_are_picked_from_any_header() {
+        let text = "frequency_hz,theta_n_re_rad_per_m_s2,theta_h_re_rad_per_m_s2,\
+                    theta_h_im_rad_per_m_s2\n1,9,0.5,-0.25\n2,9,0.4,-0.2\n3,9,0.3,-0.1\n";
+        let d = read_frf_csv_named(
+            text,
+            "frequency_hz",
+            "theta_h_re_rad_per_m_s2",
+            "THETA_H_IM_RAD_PER_M_S2",
+        )
+        .unwrap();
+        assert_eq!(d.frequency_hz, [1.0, 2.0, 3.0]);
+        assert_eq!(d.value[0], Complex64::new(0.5, -0.25));
+        let e = read_frf_csv_named(text, "frequency_hz", "real", "imag").unwrap_err();
+        assert!(
+            matches!(&e, FitError::MissingColumn { line: 1, wanted, .. } if wanted == "real"),
+            "{e}"
+        );
+        // A non-finite value in a fourth column names that column (not an index into the
+        // three-column header).
+        let e = read_frf_csv_named("a,f,r,i\n1,1,1,inf\n", "f", "r", "a").unwrap_err();
+        assert!(e.to_string().contains("column `i`"), "{e}");
     }
 }

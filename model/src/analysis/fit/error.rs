@@ -18,6 +18,15 @@ pub enum FitError {
         /// The line as found.
         found: String,
     },
+    /// The header lacks a column a reader by name needs.
+    MissingColumn {
+        /// 1-based line of the header.
+        line: usize,
+        /// The column wanted.
+        wanted: String,
+        /// The header as found.
+        found: String,
+    },
     /// A line the CSV reader rejects: not three comma-separated fields, a field that is not
     /// a number, or a semicolon/tab delimiter.
     MalformedRow {
@@ -103,8 +112,18 @@ impl fmt::Display for FitError {
             ),
             FitError::BadHeader { line, found } => write!(
                 f,
-                "line {line}: expected the header `{}`, found `{found}`",
-                CSV_HEADER.join(",")
+                "line {line}: expected the header `{}`, found `{}`",
+                CSV_HEADER.join(","),
+                crate::analysis::csv::visible(found)
+            ),
+            FitError::MissingColumn {
+                line,
+                wanted,
+                found,
+            } => write!(
+                f,
+                "line {line}: the header `{}` has no column `{wanted}`",
+                crate::analysis::csv::visible(found)
             ),
             FitError::MalformedRow { error, .. } => write!(f, "{error}"),
             FitError::NonFiniteValue { line, column } => {

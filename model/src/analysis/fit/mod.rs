@@ -32,7 +32,7 @@ mod error;
 mod least_squares;
 mod options;
 
-pub use data::{read_frf_csv, MeasuredFrf, CSV_HEADER, MIN_POINTS};
+pub use data::{read_frf_csv, read_frf_csv_named, MeasuredFrf, CSV_HEADER, MIN_POINTS};
 pub use error::FitError;
 pub use least_squares::{fit_frequency_response, FrequencyFit};
 pub use options::{band_weights, check_options, inverse_magnitude_weights, FitOptions};

@@ -16,6 +16,7 @@ use model::{Model, ModelError, ParameterSet};
 use nalgebra::SVector;
 
 use crate::case::{Assumptions, CaseProperties};
+use crate::units::n_m_to_n_cm;
 
 /// The 1-DOF theta_H model of a helmet case linearized at its geometric operating point
 /// `theta_H0`: `K0(beta) = beta * dk + k_gravity`, and `M0`, `B0` (which do not depend on
@@ -131,7 +132,8 @@ pub fn theta_h1_frf(
 ) -> Result<MeasuredFrf, FitError> {
     if !(beta.is_finite() && zeta.is_finite()) {
         return Err(FitError::InvalidInput(format!(
-            "beta = {beta} and zeta = {zeta} must be finite"
+            "beta_thetaH = {:e} N*cm/rad and zeta = {zeta:e} must be finite",
+            n_m_to_n_cm(beta)
         )));
     }
     let lin = ThetaH1Linear::new(props, assumptions, channel)?;
@@ -235,7 +237,8 @@ pub fn fit_theta_h1_with(
     let (beta0, zeta0) = initial;
     if !(beta0.is_finite() && zeta0.is_finite()) {
         return Err(FitError::InvalidInput(format!(
-            "the initial guess ({beta0}, {zeta0}) must be finite"
+            "the initial guess beta_thetaH = {:e} N*cm/rad, zeta = {zeta0:e} must be finite",
+            n_m_to_n_cm(beta0)
         )));
     }
     data.validate()?;
@@ -290,9 +293,12 @@ fn check_physical(lin: &ThetaH1Linear, beta: f64, zeta: f64) -> Result<(), FitEr
             parameter: "beta",
             value: beta,
             bound: lin.beta_min,
-            reason: "below the gravitational stiffness m g L cos(theta_H0), the operating \
-                     point is unstable"
-                .into(),
+            reason: format!(
+                "beta_thetaH = {:.6e} N*cm/rad is below the gravitational stiffness \
+                 m g L cos(theta_H0) = {:.6e} N*cm/rad, the operating point is unstable",
+                n_m_to_n_cm(beta),
+                n_m_to_n_cm(lin.beta_min)
+            ),
         });
     }
     if zeta < 0.0 {
@@ -320,8 +326,10 @@ fn check_identified(
     let mut undetermined = Vec::new();
     if fit.std_errors[0] > k0 {
         undetermined.push(format!(
-            "beta = {beta:.6e} +- {:.3e} (K0 = beta - beta_min = {k0:.3e})",
-            fit.std_errors[0]
+            "beta_thetaH = {:.6e} +- {:.3e} N*cm/rad (K0 = beta - beta_min = {:.3e} N*cm/rad)",
+            n_m_to_n_cm(beta),
+            n_m_to_n_cm(fit.std_errors[0]),
+            n_m_to_n_cm(k0)
         ));
     }
     if fit.std_errors[1] > zeta {
