@@ -570,7 +570,7 @@ fn spectra_of_y_equal_2x_is_a_gain_of_2_with_coherence_1() {
             "256",
         ],
     );
-    assert_eq!(rows.len(), 129, "256 / 2 + 1 bins");
+    assert_eq!(rows.len(), 128, "256 / 2 + 1 bins but the 0 Hz one");
     let f = |r: &serde_json::Map<String, serde_json::Value>, k: &str| r[k].as_f64().unwrap();
     // y = 2 x exactly, so Y = 2 X bin by bin: H1 = 2 + 0j and coherence 1 wherever the input
     // has power (every bin but DC, whose mean is removed); the printed 5 and 4 digits.

@@ -228,8 +228,9 @@ pub fn stability_threshold(
         hi *= 2.0;
         if hi > 1e6 {
             return Err(StudyError::NotFound(
-                "no beta_thetaH below 1e6 N m/rad stabilizes the operating point \
-                 (another spring, e.g. beta_thetaN, is too weak)"
+                "no beta_thetaH up to 1e8 N*cm/rad stabilizes the operating point: another \
+                 mode stays unstable, so the other springs (beta_thetaN, ...) are too weak for \
+                 the masses, lever arms and gravity given"
                     .into(),
             ));
         }
@@ -275,7 +276,8 @@ pub fn beta_for_frequency(
         hi *= 2.0;
         if hi > 1e7 {
             return Err(StudyError::NotFound(format!(
-                "the head-bobbing mode does not reach {target_hz} Hz for beta below 1e7 N m/rad"
+                "the head-bobbing mode does not reach {target_hz} Hz for beta_thetaH up to 1e9 \
+                 N*cm/rad"
             )));
         }
     }
@@ -300,8 +302,8 @@ pub fn beta_for_frequency(
         Some((_, f)) if (f - target_hz).abs() <= 1e-6 * target_hz => Ok(point),
         other => Err(StudyError::NotFound(format!(
             "the head-bobbing mode jumps past {target_hz} Hz (it changes identity with another \
-             mode near beta = {:.4} N m/rad, where it is at {:?} Hz)",
-            point.beta,
+             mode near beta_thetaH = {:.6e} N*cm/rad, where it is at {:?} Hz)",
+            crate::units::n_m_to_n_cm(point.beta),
             other.map(|o| o.1)
         ))),
     }

@@ -51,7 +51,9 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
         format!("h1_mag{ratio}"),
     );
     let mut t = Table::new(&["frequency_hz", &sxx, &syy, &re, &im, &mag, "coherence"]);
-    for k in 0..sp.frequency.len() {
+    // The 0 Hz bin holds no estimate: Welch's segments have their mean removed. Leaving it out
+    // also lets the table feed `fit --data`, which needs positive frequencies.
+    for k in (0..sp.frequency.len()).filter(|&k| sp.frequency[k] > 0.0) {
         t.push(vec![
             num(sp.frequency[k], 4),
             format!("{:.5e}", sp.sxx[k]),
@@ -63,7 +65,8 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
         ]);
     }
     Ok(format!(
-        "H1 of `{}` over `{}`: {} segments of {} samples, fs = {} Hz\n{}",
+        "H1 of `{}` over `{}`: {} segments of {} samples, fs = {} Hz (the 0 Hz bin is left \
+         out: each segment's mean is removed)\n{}",
         names.output,
         names.input,
         sp.segments,
