@@ -60,31 +60,23 @@ fn summary_value(text: &str, label: &str) -> f64 {
         .unwrap()
 }
 
-/// The README's workflow, command for command. A random x base acceleration drives the 4-DOF
-/// model (0.05 m/s^2 rms, 0.5-20 Hz: the motion stays below 0.07 rad, small vibration); the
-/// H1 estimate of theta_H over it is fitted by the 1-DOF model above the neck modes with a
-/// free input gain.
-///
-/// What the fit must recover, and why: the head-bobbing mode of the simulated model, which
-/// `modes` puts at 5 Hz for the same (default) spring. The band is 2% (0.1 Hz, half a
-/// frequency bin of the 1024-sample segments at 200 Hz): the simulation runs about the static
-/// equilibrium, `modes` at the geometric operating point, and the 1-DOF model absorbs the
-/// neck. Its spring is not the 4-DOF model's beta (a 1-DOF fit of multi-DOF data never is,
-/// see `thesis::fit`'s tests), and the standard errors measure only the residual scatter, not
-/// this structural bias, so they are not the band. zeta must be small (below 0.05): the
-/// simulated model has no damper; what the fit finds is the Hann window's smearing of an
-/// undamped peak. The verdict passes for this seed (R^2 = 0.87); over seeds 1988, 1, 2, 3 it
-/// is 0.77, 0.87, 0.74, 0.81 while the resonance stays within 1.2% of 5 Hz.
-#[test]
-fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
-    let d = scratch("chain");
-    let (run, h1, est) = (d.join("run.csv"), d.join("h1.csv"), d.join("fit.csv"));
+/// What one seed's `simulate | spectra | fit` gives: the fit's row and its summary.
+fn chain(
+    d: &Path,
+    seed: &str,
+    accept_poor: bool,
+) -> (std::collections::BTreeMap<String, f64>, String) {
+    let (run, h1, est) = (
+        d.join(format!("run{seed}.csv")),
+        d.join(format!("h1{seed}.csv")),
+        d.join(format!("fit{seed}.csv")),
+    );
     let sim = succeeds(&[
         "simulate",
         "--random",
         "0.05",
         "--seed",
-        "1",
+        seed,
         "--duration",
         "40",
         "--step",
@@ -106,7 +98,7 @@ fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
         spectra.contains("H1 of `theta_h_rad` over `base_ax_m_s2`"),
         "the defaults pick simulate's columns: {spectra}"
     );
-    let fit = succeeds(&[
+    let mut args = vec![
         "fit",
         "--data",
         s(&h1),
@@ -119,8 +111,34 @@ fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
         "20",
         "--csv",
         s(&est),
-    ]);
-    println!("{sim}{fit}");
+    ];
+    if accept_poor {
+        args.push("--accept-poor");
+    }
+    let fit = succeeds(&args);
+    println!("seed {seed}:\n{sim}{fit}");
+    (fit_row(&est), fit)
+}
+
+/// The README's workflow, command for command. A random x base acceleration drives the 4-DOF
+/// model (0.05 m/s^2 rms, 0.5-20 Hz: the motion stays below 0.07 rad, small vibration); the
+/// H1 estimate of theta_H over it is fitted by the 1-DOF model above the neck modes with a
+/// free input gain.
+///
+/// What the fit must recover, and why: the head-bobbing mode of the simulated model, which
+/// `modes` puts at 5 Hz for the same (default) spring. The band is 2% (0.1 Hz, half a
+/// frequency bin of the 1024-sample segments at 200 Hz): the simulation runs about the static
+/// equilibrium, `modes` at the geometric operating point, and the 1-DOF model absorbs the
+/// neck. Its spring is not the 4-DOF model's beta (a 1-DOF fit of multi-DOF data never is,
+/// see `thesis::fit`'s tests), and the standard errors measure only the residual scatter, not
+/// this structural bias, so they are not the band. zeta must be small (below 0.05): the
+/// simulated model has no damper; what the fit finds is the Hann window's smearing of an
+/// undamped peak. The README's seed (1) passes the verdict; three other seeds show how near
+/// the 0.8 threshold an undamped run's R^2 sits, with the resonance still in the band. The
+/// numbers the README quotes are checked here.
+#[test]
+fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
+    let d = scratch("chain");
     let modes = succeeds(&["modes"]);
     let bobbing: f64 = modes
         .lines()
@@ -130,11 +148,26 @@ fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
         .parse()
         .unwrap();
     assert!((bobbing - 5.0).abs() < 1e-3, "{modes}");
-    let r = fit_row(&est);
+    let (r, fit) = chain(&d, "1", false);
+    assert!(fit.contains("fit quality: acceptable"), "{fit}");
     let f = r["resonance_hz"];
     assert!((f - bobbing).abs() < 0.02 * bobbing, "{f} Hz: {fit}");
     assert!(r["zeta"] > 0.0 && r["zeta"] < 0.05, "{fit}");
-    assert!(fit.contains("fit quality: acceptable"), "{fit}");
+    // The README: "5.02 Hz here", "zeta about 0.01", "R² = 0.87".
+    assert!((f - 5.02).abs() < 0.005, "{fit}");
+    assert!((r["zeta"] - 0.01).abs() < 0.005, "{fit}");
+    assert!((r["r_squared"] - 0.87).abs() < 0.005, "{fit}");
+    // The README: other seeds, resonance within 1.3% of 5 Hz, R^2 0.77, 0.74 and 0.81.
+    for (seed, r2) in [("1988", 0.77), ("2", 0.74), ("3", 0.81)] {
+        let (r, fit) = chain(&d, seed, true);
+        let f = r["resonance_hz"];
+        assert!(
+            (f - bobbing).abs() < 0.013 * bobbing,
+            "seed {seed}: {f} Hz: {fit}"
+        );
+        assert!(r["zeta"] > 0.0 && r["zeta"] < 0.05, "seed {seed}: {fit}");
+        assert!((r["r_squared"] - r2).abs() < 0.005, "seed {seed}: {fit}");
+    }
     std::fs::remove_dir_all(&d).unwrap();
 }
 
