@@ -113,7 +113,7 @@ pub struct CaseArgs {
     pub model: ModelArg,
     /// Head flexion spring beta_thetaH, N*cm/rad; a unit may be given (`15N*m/rad`). Default:
     /// the value that puts the head-bobbing mode at 5 Hz.
-    #[arg(long, allow_negative_numbers = true, value_name = "N*cm/rad",
+    #[arg(long, allow_hyphen_values = true, value_name = "N*cm/rad",
           value_parser = units::rotational_stiffness)]
     pub beta: Option<f64>,
 }
@@ -181,7 +181,7 @@ pub struct SimulateArgs {
     pub old_input: OldInput,
     /// Sine excitation: peak base acceleration with its unit, `0.5g` or `4.9m/s^2` (a bare
     /// number is refused: it used to mean g).
-    #[arg(long, allow_negative_numbers = true, value_name = "m/s^2|g",
+    #[arg(long, allow_hyphen_values = true, value_name = "m/s^2|g",
           value_parser = units::acceleration_with_unit)]
     pub sine: Option<f64>,
     /// Sine frequency, Hz.
@@ -317,7 +317,7 @@ pub struct FitArgs {
           value_parser = units::frequency)]
     pub band_high: Option<f64>,
     /// Initial spring guess, N*cm/rad (or with a unit, `38N*m/rad`).
-    #[arg(long, allow_negative_numbers = true, value_name = "N*cm/rad",
+    #[arg(long, allow_hyphen_values = true, value_name = "N*cm/rad",
           value_parser = units::rotational_stiffness, default_value_t = FIT_INITIAL_BETA_N_CM)]
     pub beta0: f64,
     /// Initial damping ratio guess.

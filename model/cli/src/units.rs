@@ -181,34 +181,10 @@ pub fn time(text: &str) -> Result<f64, String> {
     parse(text, Dimension::Time, true)
 }
 
-/// A number as a person reads it: up to six significant digits, trailing zeros dropped, and
-/// scientific notation beyond 1e6 or below 1e-3 (`1e300`, never 301 digits). Zero is `0`;
-/// NaN and infinities print as such.
-pub fn readable(v: f64) -> String {
-    if !v.is_finite() {
-        return format!("{v}");
-    }
-    if v == 0.0 {
-        return "0".into();
-    }
-    let a = v.abs();
-    if !(1e-3..1e6).contains(&a) {
-        let s = format!("{v:.5e}");
-        let (mantissa, exponent) = s.split_once('e').unwrap_or((&s, "0"));
-        return format!("{}e{exponent}", trim_zeros(mantissa));
-    }
-    let decimals = (5 - a.log10().floor() as i32).max(0) as usize;
-    trim_zeros(&format!("{v:.decimals$}"))
-}
-
-/// `1.500` -> `1.5`, `2.000` -> `2`; a number without a decimal point is left alone.
-fn trim_zeros(s: &str) -> String {
-    if s.contains('.') {
-        s.trim_end_matches('0').trim_end_matches('.').to_string()
-    } else {
-        s.to_string()
-    }
-}
+/// A number as a person reads it (six significant digits at most, scientific beyond 1e6 or
+/// below 1e-3): the one formatter of the workspace's messages, in `model` so that the
+/// analyses' own errors use it too.
+pub use model::analysis::readable::readable;
 
 /// A value with its convention unit: `3760 N*cm/rad`.
 pub fn quantity(v: f64, dimension: Dimension) -> String {
@@ -294,23 +270,12 @@ mod tests {
     }
 
     #[test]
-    fn numbers_print_readably() {
-        assert_eq!(readable(1e300), "1e300");
-        assert_eq!(readable(3760.0), "3760");
-        assert_eq!(readable(37.6), "37.6");
-        assert_eq!(readable(249.651_234), "249.651");
-        assert_eq!(readable(0.19), "0.19");
-        assert_eq!(readable(2.5e-4), "2.5e-4");
-        assert_eq!(readable(-1.234_567e7), "-1.23457e7");
-        assert_eq!(readable(0.0), "0");
-        assert_eq!(readable(f64::INFINITY), "inf");
+    fn quantities_print_with_their_unit() {
         assert_eq!(
             quantity(150.0, Dimension::RotationalStiffness),
             "150 N*cm/rad"
         );
-        for v in [1e-300, 1e308, 123_456.7, 0.001, 999_999.0] {
-            assert!(readable(v).len() <= 12, "{v}: {}", readable(v));
-        }
+        assert_eq!(quantity(1e300, Dimension::Frequency), "1e300 Hz");
     }
 
     #[test]

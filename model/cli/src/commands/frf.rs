@@ -5,7 +5,7 @@ use model::analysis::frf::{components, linear_grid};
 use thesis::study::{case_response, CaseResponse, Inputs, Peak, StudyError};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, damping_ratio, refuse_old_input, spring_of};
+use super::{case_named, damping_ratio, frequency_flag, refuse_old_input, spring_of};
 use crate::args::FrfArgs;
 use crate::output::write_files;
 use crate::table::{num, Table};
@@ -39,6 +39,7 @@ pub fn run(a: &FrfArgs, inp: &Inputs) -> Result<String, CliError> {
 
 /// The option checks that need no computation.
 fn check(a: &FrfArgs) -> Result<(), CliError> {
+    frequency_flag("--to", a.to, false)?;
     if !(a.from.is_finite() && a.to.is_finite() && a.from > 0.0 && a.to > a.from) {
         return Err(CliError::msg(format!(
             "frequencies out of order: need 0 < --from < --to, got --from {} --to {}",

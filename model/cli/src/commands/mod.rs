@@ -54,6 +54,32 @@ pub fn damping_ratio(d: f64) -> Result<f64, CliError> {
     }
 }
 
+/// The highest frequency a command computes or excites, Hz: some 30 times the highest mode of
+/// the head-neck models (under 30 Hz) and far above the thesis's 0-25 Hz band. Beyond it a
+/// value is a slip, and a sine there would need millions of integrator steps per second.
+pub const MAX_FREQUENCY_HZ: f64 = 1000.0;
+
+/// The largest base acceleration `simulate` accepts, m/s^2 (about 10,000 g): far beyond any
+/// impact a head survives, and before the integrator's accelerations overflow. The motion's
+/// small-angle warning speaks long before it.
+pub const MAX_BASE_ACCELERATION_M_S2: f64 = 1e5;
+
+/// A frequency flag, checked: finite, and in `(0, MAX_FREQUENCY_HZ]` (`0` allowed when
+/// `zero_allowed`).
+pub fn frequency_flag(flag: &str, f: f64, zero_allowed: bool) -> Result<f64, CliError> {
+    let low_ok = if zero_allowed { f >= 0.0 } else { f > 0.0 };
+    if f.is_finite() && low_ok && f <= MAX_FREQUENCY_HZ {
+        Ok(f)
+    } else {
+        Err(CliError::msg(format!(
+            "{flag} must be {} and at most {} Hz, got {} Hz",
+            if zero_allowed { ">= 0" } else { "positive" },
+            readable(MAX_FREQUENCY_HZ),
+            readable(f)
+        )))
+    }
+}
+
 /// The stiffest `--beta`, N*cm/rad: the top of the study's spring searches (1e6 N*m/rad),
 /// some 10^5 times the thesis's springs. Beyond it the eigenproblem loses the other terms'
 /// digits, and the value is a unit slip.

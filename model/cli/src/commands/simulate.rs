@@ -6,7 +6,7 @@ use model::models::HeadNeck4;
 use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, refuse_old_input, spring_of};
+use super::{case_named, frequency_flag, refuse_old_input, spring_of, MAX_BASE_ACCELERATION_M_S2};
 use crate::args::SimulateArgs;
 use crate::output::{progress, read, write_files};
 use crate::table::Table;
@@ -132,11 +132,32 @@ pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError
              --random RMS (m/s^2) or --record FILE",
         ));
     }
+    if let Some(peak) = a.sine {
+        frequency_flag("--frequency", a.frequency, false)?;
+        base_acceleration("--sine", peak)?;
+    }
+    if let Some(rms) = a.random {
+        base_acceleration("--random", rms)?;
+    }
     let channel = excitation(a)?;
     let what = describe(a, axis, &channel);
     let mut channels = [Channel::Zero, Channel::Zero, Channel::Zero];
     channels[ch] = channel;
     Ok((BaseMotion { channels }, what))
+}
+
+/// A base acceleration flag, checked against [`MAX_BASE_ACCELERATION_M_S2`].
+fn base_acceleration(flag: &str, v: f64) -> Result<(), CliError> {
+    if v.is_finite() && v.abs() <= MAX_BASE_ACCELERATION_M_S2 {
+        Ok(())
+    } else {
+        Err(CliError::msg(format!(
+            "{flag} {} m/s^2 is beyond {} m/s^2 (about 10,000 g): not a motion this \
+             small-vibration model describes",
+            readable(v),
+            readable(MAX_BASE_ACCELERATION_M_S2)
+        )))
+    }
 }
 
 /// A simulation option's error in the words of the flags the user typed (`--duration`,
@@ -177,6 +198,11 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
         let record = Record::from_csv(&read(path, "acceleration record")?)
             .map_err(|e| CliError::context(path.display(), e))?;
         check_overlap(path, &record, a.duration)?;
+        let peak = record
+            .acceleration()
+            .iter()
+            .fold(0.0f64, |m, v| m.max(v.abs()));
+        base_acceleration(&format!("{}: the record's peak", path.display()), peak)?;
         Ok(Channel::Record(record))
     } else {
         Err(CliError::msg(

@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 use super::CSV_HEADER;
 use crate::analysis::csv::CsvError;
 use crate::ModelError;
@@ -130,7 +132,11 @@ impl fmt::Display for FitError {
                 write!(f, "line {line}: `{column}` is NaN or infinite")
             }
             FitError::NonPositiveFrequency { line, value } => {
-                write!(f, "line {line}: frequency {value} Hz is not positive")
+                write!(
+                    f,
+                    "line {line}: frequency {} Hz is not positive",
+                    readable(*value)
+                )
             }
             FitError::NonIncreasingFrequency {
                 line,
@@ -138,7 +144,9 @@ impl fmt::Display for FitError {
                 value,
             } => write!(
                 f,
-                "line {line}: frequency {value} Hz does not increase (previous {previous} Hz)"
+                "line {line}: frequency {} Hz does not increase (previous {} Hz)",
+                readable(*value),
+                readable(*previous)
             ),
             FitError::TooFewPoints { found, required } => {
                 write!(f, "{found} data points, at least {required} are needed")

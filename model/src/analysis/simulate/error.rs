@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 use super::ChannelError;
 use crate::ModelError;
 
@@ -74,7 +76,11 @@ impl fmt::Display for SimulationError {
                 name,
                 value,
                 reason,
-            } => write!(f, "invalid option `{name}` = {value}: {reason}"),
+            } => write!(
+                f,
+                "invalid option `{name}` = {}: {reason}",
+                readable(*value)
+            ),
             SimulationError::InvalidBase { channel, error } => {
                 write!(f, "invalid base motion of channel {channel}: {error}")
             }
@@ -83,21 +89,27 @@ impl fmt::Display for SimulationError {
             }
             SimulationError::InvalidParameters(e) => write!(f, "invalid parameters: {e}"),
             SimulationError::Model { time, error } => {
-                write!(f, "the model failed at t = {time} s: {error}")
+                write!(f, "the model failed at t = {} s: {error}", readable(*time))
             }
             SimulationError::TooManySteps { time, steps } => write!(
                 f,
-                "the integrator needed more than {steps} steps (stopped at t = {time} s)"
+                "the integrator needed more than {steps} steps (stopped at t = {} s)",
+                readable(*time)
             ),
             SimulationError::StepSizeUnderflow { time } => {
-                write!(f, "step size underflow at t = {time} s")
+                write!(f, "step size underflow at t = {} s", readable(*time))
             }
             SimulationError::Stiff { time } => write!(
                 f,
-                "the problem became stiff at t = {time} s (explicit Dopri5 is the wrong tool)"
+                "the problem became stiff at t = {} s (explicit Dopri5 is the wrong tool)",
+                readable(*time)
             ),
             SimulationError::IncompleteOutput { time } => {
-                write!(f, "the dense output does not cover t = {time} s")
+                write!(
+                    f,
+                    "the dense output does not cover t = {} s",
+                    readable(*time)
+                )
             }
         }
     }

@@ -4,6 +4,8 @@
 use std::f64::consts::TAU;
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 use super::{Record, SimulationError};
 use crate::analysis::csv::CsvError;
 use crate::Base;
@@ -56,17 +58,17 @@ impl fmt::Display for ChannelError {
             ChannelError::Csv(e) if e.file.is_some() => write!(f, "{e}"),
             ChannelError::Csv(e) => write!(f, "acceleration record, {e}"),
             ChannelError::NonFinite { what, value } => {
-                write!(f, "{what} = {value} is not finite")
+                write!(f, "{what} = {} is not finite", readable(*value))
             }
             ChannelError::NegativeFrequency { what, value } => {
-                write!(f, "{what} = {value} Hz is negative")
+                write!(f, "{what} = {} Hz is negative", readable(*value))
             }
             ChannelError::ZeroFrequency => write!(
                 f,
                 "a sine given by its acceleration amplitude needs a positive frequency"
             ),
             ChannelError::NonPositiveDuration(d) => {
-                write!(f, "swept-sine duration {d} s is not positive")
+                write!(f, "swept-sine duration {} s is not positive", readable(*d))
             }
             ChannelError::TooFewSamples(n) => {
                 write!(f, "a record needs at least 2 samples, got {n}")
@@ -80,7 +82,11 @@ impl fmt::Display for ChannelError {
                 "record times are not strictly increasing at sample {index}"
             ),
             ChannelError::InvalidSampleInterval(dt) => {
-                write!(f, "sample interval {dt} s is not finite and positive")
+                write!(
+                    f,
+                    "sample interval {} s is not finite and positive",
+                    readable(*dt)
+                )
             }
         }
     }

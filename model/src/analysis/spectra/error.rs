@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 /// Why a spectral estimate could not be computed.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum SpectraError {
@@ -79,20 +81,26 @@ impl fmt::Display for SpectraError {
                 "the input has {x} samples but the output has {y}; they must be equal"
             ),
             SpectraError::InvalidSampleRate { fs } => {
-                write!(f, "sample rate {fs} is not a positive finite number")
+                write!(
+                    f,
+                    "sample rate {} Hz is not a positive finite number",
+                    readable(fs)
+                )
             }
             SpectraError::NonFiniteSample { signal, index } => {
                 write!(f, "sample {index} of {signal} is not finite")
             }
             SpectraError::InvalidOverlap { overlap } => {
-                write!(f, "overlap {overlap} is not in [0, 1)")
+                write!(f, "overlap {} is not in [0, 1)", readable(overlap))
             }
             SpectraError::SegmentTooShort { segment_len } => {
                 write!(f, "segment length {segment_len} is below the minimum of 2")
             }
             SpectraError::InvalidBand { f_lo, f_hi } => write!(
                 f,
-                "band [{f_lo}, {f_hi}] Hz is not 0 <= f_lo < f_hi <= fs / 2"
+                "band [{}, {}] Hz is not 0 <= f_lo < f_hi <= fs / 2",
+                readable(f_lo),
+                readable(f_hi)
             ),
             SpectraError::BandHasNoBins {
                 f_lo,
@@ -100,11 +108,18 @@ impl fmt::Display for SpectraError {
                 resolution,
             } => write!(
                 f,
-                "band [{f_lo}, {f_hi}] Hz contains no frequency of a record with \
-                 resolution {resolution} Hz"
+                "band [{}, {}] Hz contains no frequency of a record with \
+                 resolution {} Hz",
+                readable(f_lo),
+                readable(f_hi),
+                readable(resolution)
             ),
             SpectraError::InvalidRms { rms } => {
-                write!(f, "RMS {rms} is not a non-negative finite number")
+                write!(
+                    f,
+                    "RMS {} is not a non-negative finite number",
+                    readable(rms)
+                )
             }
         }
     }
