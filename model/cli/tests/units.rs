@@ -262,3 +262,43 @@ fn a_byte_order_mark_is_dropped_and_invisible_characters_are_named() {
         "the found text shows the invisible character: {e}"
     );
 }
+
+#[test]
+fn extreme_flags_are_refused_with_readable_numbers() {
+    let rec = file(
+        "huge-record.csv",
+        "time_s,acceleration_m_s2\n0,0\n0.1,1e300\n0.2,0\n",
+    );
+    for (args, message) in [
+        (
+            &["simulate", "--sine", "0.1g", "--frequency", "1e300"][..],
+            "--frequency must be positive and at most 1000 Hz, got 1e300 Hz",
+        ),
+        (
+            &["simulate", "--sine", "1e300g"][..],
+            "--sine 9.80665e300 m/s^2 is beyond 100000 m/s^2",
+        ),
+        (
+            &["simulate", "--random", "1e300"][..],
+            "--random 1e300 m/s^2 is beyond 100000 m/s^2",
+        ),
+        (
+            &["simulate", "--record", rec.to_str().unwrap()][..],
+            "the record's peak 1e300 m/s^2 is beyond 100000 m/s^2",
+        ),
+        (
+            &["frf", "--to", "1e300", "--points", "3"][..],
+            "--to must be positive and at most 1000 Hz, got 1e300 Hz",
+        ),
+        (
+            &["frf", "--beta", "1e-300"][..],
+            "(omega^2 = -61.1631 1/s^2)",
+        ),
+    ] {
+        let e = fails(args, 1);
+        assert!(e.contains(message), "{args:?}: {e}");
+        assert_readable(&e);
+    }
+    // A negative peak with its unit is a value, not a flag.
+    succeeds(&["simulate", "--sine", "-0.1g", "--duration", "0.1"]);
+}

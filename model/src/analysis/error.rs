@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 /// Why a linear analysis could not be carried out (or gave a non-physical answer).
 #[derive(Debug, Clone, PartialEq)]
 pub enum AnalysisError {
@@ -32,7 +34,8 @@ impl fmt::Display for AnalysisError {
         match self {
             AnalysisError::MassNotPositiveDefinite { smallest } => write!(
                 f,
-                "the mass matrix is not positive definite (smallest eigenvalue {smallest:.3e})"
+                "the mass matrix is not positive definite (smallest eigenvalue {})",
+                readable(*smallest)
             ),
             AnalysisError::Unstable {
                 mode,
@@ -41,7 +44,8 @@ impl fmt::Display for AnalysisError {
             } => write!(
                 f,
                 "the operating point is unstable: mode {mode} has negative stiffness \
-                 (omega^2 = {eigenvalue:.4e} 1/s^2), dominated by `{dominant}`"
+                 (omega^2 = {} 1/s^2), dominated by `{dominant}`",
+                readable(*eigenvalue)
             ),
             AnalysisError::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
             AnalysisError::Eigen(e) => write!(f, "eigenvalue solver failed: {e}"),
