@@ -254,7 +254,7 @@ pub struct SpectraArgs {
     #[arg(long, value_name = "NAME")]
     pub output_column: Option<String>,
     /// Welch segment length (samples).
-    #[arg(long, default_value_t = 256)]
+    #[arg(long, default_value_t = 256, value_name = "SAMPLES")]
     pub segment: usize,
     /// Machine-readable output.
     #[command(flatten)]

@@ -291,6 +291,18 @@ fn extreme_flags_are_refused_with_readable_numbers() {
             "--to must be positive and at most 1000 Hz, got 1e300 Hz",
         ),
         (
+            &[
+                "simulate",
+                "--random",
+                "0.1",
+                "--band-low",
+                "0",
+                "--band-high",
+                "1e-300",
+            ][..],
+            "band [0, 1e-300] Hz contains no frequency",
+        ),
+        (
             &["frf", "--beta", "1e-300"][..],
             "(omega^2 = -61.1631 1/s^2)",
         ),

@@ -17,7 +17,8 @@ use crate::analysis::random::SplitMix64;
 /// can also be repeated seamlessly. Use `f_lo = 0`, `f_hi = fs / 2` for white noise.
 ///
 /// Errors: `n = 0`, an invalid sample rate, a band that is not `0 <= f_lo < f_hi <= fs / 2`,
-/// a negative or non-finite `rms`, a band holding no bin of spacing `fs / n`.
+/// a negative or non-finite `rms`, a band holding no bin of spacing `fs / n` above 0 Hz (the
+/// 0 Hz bin alone is a constant offset, not noise).
 pub fn band_limited_noise(
     n: usize,
     fs: f64,
@@ -38,7 +39,8 @@ pub fn band_limited_noise(
     }
     let resolution = fs / n as f64;
     let in_band = |k: usize| (f_lo..=f_hi).contains(&(k.min(n - k) as f64 * resolution));
-    if !(0..n).any(in_band) {
+    // The 0 Hz bin alone would be a constant, not noise: the band must hold another bin.
+    if !(1..n).any(in_band) {
         return Err(SpectraError::BandHasNoBins {
             f_lo,
             f_hi,
@@ -71,6 +73,13 @@ pub fn band_limited_noise(
 mod tests {
     use super::super::{welch_psd, Detrend, WelchOptions};
     use super::*;
+
+    #[test]
+    fn a_band_holding_only_the_0_hz_bin_is_refused() {
+        let e = band_limited_noise(1000, 200.0, 0.0, 1e-300, 0.1, 1).unwrap_err();
+        assert!(matches!(e, SpectraError::BandHasNoBins { .. }), "{e:?}");
+        assert!(band_limited_noise(1000, 200.0, 0.0, 0.2, 0.1, 1).is_ok());
+    }
 
     #[test]
     fn band_limited_noise_rms_band_and_determinism() {
