@@ -185,7 +185,36 @@ fn check_inertia(what: &str, values: &[f64]) -> Result<(), String> {
             readable(MAX_INERTIA_KG_CM2)
         )),
         None => Ok(()),
+    }?;
+    if let Some(v) = values.iter().find(|v| **v < 0.0) {
+        return Err(format!(
+            "{what} has a negative moment, {} kg*cm^2: moments of inertia are >= 0",
+            readable(*v)
+        ));
     }
+    // Principal moments of any rigid body about any point: each at most the sum of the
+    // other two (I_x + I_y - I_z = 2 * integral of z^2 dm >= 0).
+    for i in 0..values.len() {
+        let others: f64 = values
+            .iter()
+            .enumerate()
+            .filter(|(j, _)| *j != i)
+            .map(|(_, v)| v)
+            .sum();
+        if values[i] > others * (1.0 + 1e-9) {
+            return Err(format!(
+                "{what} = [{}] kg*cm^2: moment {} exceeds the sum of the other two, which \
+                 no rigid body's principal moments do",
+                values
+                    .iter()
+                    .map(|v| readable(*v))
+                    .collect::<Vec<_>>()
+                    .join(", "),
+                i + 1
+            ));
+        }
+    }
+    Ok(())
 }
 
 fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), String> {
@@ -433,6 +462,25 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("invalid parameter file"));
+    }
+
+    #[test]
+    fn impossible_moments_are_refused_naming_the_field() {
+        let e = parse("[aviator.head]\ninertia_kg_cm2 = [-5, 1, 1]\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("aviator.head.inertia_kg_cm2 has a negative moment, -5 kg*cm^2"),
+            "{e}"
+        );
+        let e = parse("[helmets.side]\ninertia_kg_cm2 = [1000, 1, 1]\n")
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("helmets.side.inertia_kg_cm2 = [1000, 1, 1] kg*cm^2: moment 1 exceeds"),
+            "{e}"
+        );
+        assert!(parse("[helmets.side]\ninertia_kg_cm2 = [2, 1, 1]\n").is_ok());
     }
 
     #[test]
