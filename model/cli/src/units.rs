@@ -214,6 +214,8 @@ pub const UNIT_SUFFIXES: &[&str] = &[
 pub const DIMENSIONLESS_COLUMNS: &[&str] = &[
     "case",
     "treatment",
+    "model",
+    "entry",
     "mode",
     "damping_ratio",
     "head_bobbing",
