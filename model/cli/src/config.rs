@@ -204,7 +204,7 @@ fn check_inertia(what: &str, values: &[f64]) -> Result<(), String> {
         if values[i] > others * (1.0 + 1e-9) {
             return Err(format!(
                 "{what} = [{}] kg*cm^2: moment {} exceeds the sum of the other two, which \
-                 no rigid body's principal moments do",
+                 no rigid body's principal moments do (the triangle inequality)",
                 values
                     .iter()
                     .map(|v| readable(*v))
