@@ -103,8 +103,7 @@ fn normalize(unit: &str) -> String {
             '²' => '2',
             c => c.to_ascii_lowercase(),
         })
-        .collect::<String>()
-        .replace("*2", "2")
+        .collect()
 }
 
 /// Splits `text` into its number and the unit after it (empty when there is none): the longest
@@ -264,6 +263,8 @@ mod tests {
         assert_eq!(acceleration("0.3"), Ok(0.3));
         assert_eq!(frequency("3 Hz"), Ok(3.0));
         assert_eq!(time("250ms"), Ok(0.25));
+        assert_eq!(parse("2.5 mm", Dimension::Length, true), Ok(0.25));
+        assert_eq!(parse("0.1m", Dimension::Length, true), Ok(10.0));
         assert!(time("3 Hz").unwrap_err().contains("s or ms"));
         assert!(
             frequency("NaN").unwrap().is_nan(),
