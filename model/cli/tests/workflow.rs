@@ -171,6 +171,37 @@ fn simulate_spectra_fit_recovers_the_head_bobbing_mode() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
+/// A run whose excitation leaves theta_H at rest says so, rather than writing a time history
+/// of round-off for `spectra`: z motion at the nearly upright static equilibrium.
+#[test]
+fn a_run_that_does_not_move_the_head_warns() {
+    let z = succeeds(&[
+        "simulate",
+        "--random",
+        "0.5",
+        "--channel",
+        "z",
+        "--duration",
+        "1",
+        "--step",
+        "0.005",
+    ]);
+    assert!(
+        z.contains("warning: theta_H barely moves") && z.contains("use --channel x"),
+        "{z}"
+    );
+    let x = succeeds(&[
+        "simulate",
+        "--random",
+        "0.05",
+        "--duration",
+        "1",
+        "--step",
+        "0.005",
+    ]);
+    assert!(!x.contains("barely moves"), "{x}");
+}
+
 /// `frf --csv` feeds `fit --data` (its `theta_h_re/im_rad_per_m_s2` columns, found by name).
 /// The exact response of the case on the fixture's grid is the fixture without its 3% noise,
 /// so its fit must land within two of the fixture fit's standard errors of it.

@@ -51,7 +51,30 @@ pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliErr
         .warnings()
         .iter()
         .map(|w| format!("warning: {w}\n"))
-        .collect::<String>())
+        .collect::<String>()
+        + &still_warning(a, h.peak_deviation(HeadNeck4::Q_THETA_H)))
+}
+
+/// A head flexion this far below any excitation's is round-off, not a response.
+const NO_RESPONSE_RAD: f64 = 1e-12;
+
+/// The warning for a run whose excitation leaves theta_H at rest (a CSV of zeros would feed
+/// `spectra` nothing but round-off): vertical (z) motion at the nearly upright static
+/// equilibrium, where z enters flexion only through sin(theta), or an all-zero record.
+fn still_warning(a: &SimulateArgs, peak: f64) -> String {
+    if peak >= NO_RESPONSE_RAD {
+        return String::new();
+    }
+    let why = if a.channel == "z" {
+        "the run starts at the nearly upright static equilibrium, where z motion enters head \
+         flexion only through sin(theta); use --channel x for a flexion response"
+    } else {
+        "the excitation does not reach theta_H"
+    };
+    format!(
+        "warning: theta_H barely moves (peak {} rad, round-off): {why}\n",
+        readable(peak)
+    )
 }
 
 fn options(a: &SimulateArgs) -> SimulationOptions {
