@@ -103,12 +103,15 @@ impl Table {
     }
 }
 
-/// A number with `digits` significant decimals, as used in tables.
+/// A number with `decimals` decimals, as used in tables; from 1e6 on in scientific notation
+/// with as many decimals in the mantissa (a table cell never holds a 300-digit number).
 pub fn num(x: f64, decimals: usize) -> String {
-    if x.is_finite() {
-        format!("{x:.decimals$}")
-    } else {
+    if !x.is_finite() {
         format!("{x}")
+    } else if x.abs() >= 1e6 {
+        format!("{x:.decimals$e}")
+    } else {
+        format!("{x:.decimals$}")
     }
 }
 
@@ -125,5 +128,8 @@ mod tests {
         assert_eq!(t.csv(), "case,beta\ncenter,1.5\n\"a, b\",2\n");
         let j: serde_json::Value = serde_json::from_str(&t.json()).unwrap();
         assert_eq!(j[0]["beta"], 1.5);
+        assert_eq!(num(12.345, 1), "12.3");
+        assert_eq!(num(1e300, 2), "1.00e300");
+        assert_eq!(num(-2.5e6, 1), "-2.5e6");
     }
 }
