@@ -67,12 +67,6 @@ pub struct AssumptionsFile {
     /// did not change, so it cannot be misread.
     #[serde(alias = "gravity")]
     pub gravity_m_s2: Option<f64>,
-    /// The old `beta_thetaN` key, in N*m/rad: refused (see [`RENAMED_KEYS`]).
-    beta_theta_n: Option<toml::Value>,
-    /// The old `beta_phiN` key, in N*m/rad: refused.
-    beta_phi_n: Option<toml::Value>,
-    /// The old `beta_phiH` key, in N*m/rad: refused.
-    beta_phi_h: Option<toml::Value>,
 }
 
 /// The `[assumptions]` keys whose unit changed, and the key and unit that replace them. A
@@ -235,8 +229,31 @@ fn apply_segment(s: &mut Segment, f: &SegmentFile, name: &str) -> Result<(), Str
 
 /// Parses a parameter file and applies it to the thesis's data. Errors name the field.
 pub fn parse(text: &str) -> Result<Inputs, ConfigError> {
+    refuse_renamed_keys(text)?;
     let file: ParameterFile = toml::from_str(text).map_err(ConfigError::Toml)?;
     apply(file).map_err(ConfigError::Invalid)
+}
+
+/// Refuses the keys of [`RENAMED_KEYS`] before the file is read into its layout (where they
+/// would be unknown fields, and listing them as expected would invite them back).
+fn refuse_renamed_keys(text: &str) -> Result<(), ConfigError> {
+    // A text that is not TOML is reported by the layout's reader, with its position.
+    let Ok(table) = text.parse::<toml::Table>() else {
+        return Ok(());
+    };
+    let Some(assumptions) = table.get("assumptions").and_then(|a| a.as_table()) else {
+        return Ok(());
+    };
+    match RENAMED_KEYS
+        .iter()
+        .find(|(old, _)| assumptions.contains_key(*old))
+    {
+        Some((old, new)) => Err(ConfigError::Invalid(format!(
+            "assumptions.{old} is no longer read (it was in N*m/rad): give assumptions.{new}, \
+             in N*cm/rad (100 times the old value)"
+        ))),
+        None => Ok(()),
+    }
 }
 
 /// The thesis's data with the file's overrides, each checked.
@@ -275,15 +292,6 @@ fn apply_assumptions(s: &mut Assumptions, a: &AssumptionsFile) -> Result<(), Str
     }
     if let Some(v) = a.neck_inertia {
         s.neck_inertia = v;
-    }
-    let old = [&a.beta_theta_n, &a.beta_phi_n, &a.beta_phi_h];
-    for ((old_key, new_key), value) in RENAMED_KEYS.iter().zip(old) {
-        if value.is_some() {
-            return Err(format!(
-                "assumptions.{old_key} is no longer read (it was in N*m/rad): give \
-                 assumptions.{new_key}, in N*cm/rad (100 times the old value)"
-            ));
-        }
     }
     for (name, src, dst) in [
         (
@@ -454,10 +462,14 @@ mod tests {
             .unwrap_err()
             .to_string()
             .contains("unknown helmet"));
-        assert!(parse("[assumptions]\nbeta_theta = 3\n")
+        let e = parse("[assumptions]\nbeta_theta = 3\n")
             .unwrap_err()
-            .to_string()
-            .contains("unknown field"));
+            .to_string();
+        assert!(e.contains("unknown field"), "{e}");
+        assert!(
+            !e.contains("`beta_theta_n`"),
+            "an old key is not offered: {e}"
+        );
         assert!(parse("this is not toml")
             .unwrap_err()
             .to_string()
