@@ -291,9 +291,10 @@ pub struct FitArgs {
     #[arg(long, default_value = "center")]
     pub case: String,
     /// Measured theta_H response to base acceleration, rad/(m/s^2): CSV with a `frequency_hz`
-    /// column and a real and an imaginary column: `real,imag`, or the `theta_h_re_*`/
-    /// `theta_h_im_*` columns of `frf --csv`, or the `h1_re_*`/`h1_im_*` columns of
-    /// `spectra --csv`, found by name (or named by --real-column/--imag-column).
+    /// column and a real and an imaginary column, found by name: `real,imag`, or
+    /// `theta_h_re_rad_per_m_s2,theta_h_im_rad_per_m_s2` (`frf --csv`), or
+    /// `h1_re_rad_per_m_s2,h1_im_rad_per_m_s2` (`spectra --csv`); or named by
+    /// --real-column/--imag-column.
     #[arg(long, value_name = "FILE")]
     pub data: PathBuf,
     /// The real part's column (default: found by name, see --data).
