@@ -190,6 +190,8 @@ fn a_run_that_does_not_move_the_head_warns() {
         z.contains("warning: theta_H barely moves") && z.contains("use --channel x"),
         "{z}"
     );
+    let d = scratch("still");
+    let run = d.join("run.csv");
     let x = succeeds(&[
         "simulate",
         "--random",
@@ -198,8 +200,25 @@ fn a_run_that_does_not_move_the_head_warns() {
         "1",
         "--step",
         "0.005",
+        "--csv",
+        s(&run),
     ]);
     assert!(!x.contains("barely moves"), "{x}");
+    // A base channel that does not move is no excitation for spectra either.
+    let out = headneck(&[
+        "spectra",
+        "--record",
+        s(&run),
+        "--input-column",
+        "base_az_m_s2",
+    ]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(
+        err.contains("the input column `base_az_m_s2` is constant (0)"),
+        "{err}"
+    );
+    std::fs::remove_dir_all(&d).unwrap();
 }
 
 /// `frf --csv` feeds `fit --data` (its `theta_h_re/im_rad_per_m_s2` columns, found by name).

@@ -36,6 +36,21 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
         .ok_or_else(|| CliError::msg("give the record: --record FILE"))?;
     let (s, names) = parse(path, &read(path, "record")?, a)?;
     let dt = sample_interval(path, &s.time, &s.lines)?;
+    let (lo, hi) = s
+        .input
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), v| {
+            (l.min(*v), h.max(*v))
+        });
+    if lo == hi {
+        return Err(CliError::msg(format!(
+            "{}: the input column `{}` is constant ({}): it excites nothing, so no transfer \
+             function can be estimated from it (name the excitation with --input-column)",
+            path.display(),
+            names.input,
+            readable(lo)
+        )));
+    }
     let sp = cross_spectra(&s.input, &s.output, 1.0 / dt, &WelchOptions::new(a.segment))
         .map_err(CliError::from_source)?;
     let (input_unit, output_unit) = (unit_of(&names.input), unit_of(&names.output));
