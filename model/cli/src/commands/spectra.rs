@@ -105,10 +105,19 @@ fn unit_of(name: &str) -> Option<&'static str> {
 /// The suffix of a power spectral density of a quantity in `unit`: `_m2_s4_per_hz` for m/s^2,
 /// `_rad2_per_hz` for rad; `_per_hz` alone when the column's unit is unknown.
 fn spectral_density_unit(unit: Option<&str>) -> String {
-    let squared = unit.map(|u| match u {
-        "m_s2" => "m2_s4".to_string(),
-        u if !u.contains('_') => format!("{u}2"),
-        u => format!("({u})2"),
+    // Square every factor: `m_s2` -> `m2_s4`, `n_cm_per_rad` -> `n2_cm2_per_rad2`.
+    let squared = unit.map(|u| {
+        u.split('_')
+            .map(|factor| {
+                if factor == "per" {
+                    return factor.to_string();
+                }
+                let base = factor.trim_end_matches(|c: char| c.is_ascii_digit());
+                let power: u32 = factor[base.len()..].parse().unwrap_or(1);
+                format!("{base}{}", 2 * power)
+            })
+            .collect::<Vec<_>>()
+            .join("_")
     });
     match squared {
         Some(u) => format!("_{u}_per_hz"),
@@ -230,4 +239,19 @@ fn sample_interval(path: &Path, t: &[f64], lines: &[usize]) -> Result<f64, CliEr
         )));
     }
     Ok(dt)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn spectral_densities_name_the_squared_unit() {
+        let psd = |name: &str| spectral_density_unit(unit_of(name));
+        assert_eq!(psd("base_ax_m_s2"), "_m2_s4_per_hz");
+        assert_eq!(psd("theta_h_rad"), "_rad2_per_hz");
+        assert_eq!(psd("head_x_cm"), "_cm2_per_hz");
+        assert_eq!(psd("input"), "_per_hz");
+        assert_eq!(unit_of("theta_h_re_rad_per_m_s2"), Some("rad_per_m_s2"));
+    }
 }
