@@ -204,10 +204,15 @@ pub struct SimulateArgs {
     /// Seed of the random excitation.
     #[arg(long, default_value_t = 1988)]
     pub seed: u64,
-    /// A recorded base acceleration: CSV with columns time (s), acceleration (m/s^2), e.g.
-    /// `time_s,acceleration_m_s2`.
+    /// A recorded base acceleration: CSV with a time column (s) and an acceleration column
+    /// (m/s^2), e.g. `time_s,acceleration_m_s2`; or any CSV with a `time_s` column, such as
+    /// `simulate --csv`'s, with --record-column naming the acceleration.
     #[arg(long, value_name = "FILE")]
     pub record: Option<PathBuf>,
+    /// The acceleration column of --record (m/s^2); default: the second of a two-column file,
+    /// else `base_a<channel>_m_s2` (simulate's base acceleration along --channel).
+    #[arg(long, value_name = "NAME", requires = "record")]
+    pub record_column: Option<String>,
     /// Duration, s.
     #[arg(long, allow_negative_numbers = true, value_name = "s",
           value_parser = units::time, default_value_t = 5.0)]

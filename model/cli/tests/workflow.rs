@@ -343,3 +343,40 @@ fn every_column_the_command_writes_names_its_unit() {
     assert!(bad.is_empty(), "columns without a unit: {bad:#?}");
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+/// `simulate --csv` feeds `simulate --record`: its base acceleration along --channel, picked by
+/// name, replays the run (the record is sampled at 200 Hz and interpolated linearly, so the
+/// peak agrees to about 1e-5, not exactly).
+#[test]
+fn a_simulate_csv_replays_as_a_record() {
+    let d = scratch("replay");
+    let run = d.join("run.csv");
+    let peak = |out: &str| summary_value(out, "peak |theta_H - theta_H,eq| = ");
+    let first = succeeds(&[
+        "simulate",
+        "--random",
+        "0.05",
+        "--duration",
+        "2",
+        "--step",
+        "0.005",
+        "--csv",
+        s(&run),
+    ]);
+    let again = succeeds(&[
+        "simulate",
+        "--record",
+        s(&run),
+        "--duration",
+        "2",
+        "--step",
+        "0.005",
+    ]);
+    let (p1, p2) = (peak(&first), peak(&again));
+    assert!((p1 - p2).abs() < 1e-4 * p1, "{p1} vs {p2}");
+    let out = headneck(&["simulate", "--record", s(&run), "--record-column", "nope"]);
+    let err = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(1), "{err}");
+    assert!(err.contains("has no column `nope`"), "{err}");
+    std::fs::remove_dir_all(&d).unwrap();
+}

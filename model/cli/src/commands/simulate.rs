@@ -1,5 +1,6 @@
 //! `headneck simulate`: the nonlinear 4-DOF model under prescribed base motion.
 
+use model::analysis::csv::{read_numeric_csv, Columns};
 use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationError, SimulationOptions};
 use model::analysis::spectra::band_limited_noise;
 use model::models::HeadNeck4;
@@ -218,8 +219,7 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
         let record = Record::uniform(0.0, 1.0 / fs, acc).map_err(CliError::from_source)?;
         Ok(Channel::Record(record))
     } else if let Some(path) = &a.record {
-        let record = Record::from_csv(&read(path, "acceleration record")?)
-            .map_err(|e| CliError::context(path.display(), e))?;
+        let record = read_record(a, path)?;
         check_overlap(path, &record, a.duration)?;
         let peak = record
             .acceleration()
@@ -232,6 +232,37 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
             "give exactly one excitation: --sine PEAK, --random RMS or --record FILE",
         ))
     }
+}
+
+/// The `--record` file: two columns (time, acceleration) as the library reads them, or the
+/// `time_s` column and the acceleration column by name (`--record-column`, default
+/// `base_a<channel>_m_s2`), so that `simulate --csv` output can be replayed.
+fn read_record(a: &SimulateArgs, path: &std::path::Path) -> Result<Record, CliError> {
+    let text = read(path, "acceleration record")?;
+    let in_file = |e: model::analysis::csv::CsvError| {
+        CliError::from_source(e.in_file(path.display().to_string()))
+    };
+    let table = read_numeric_csv(&text, &Columns::any()).map_err(in_file)?;
+    if a.record_column.is_none() && table.header.len() == 2 {
+        return Record::from_csv(&text).map_err(|e| CliError::context(path.display(), e));
+    }
+    let wanted = a
+        .record_column
+        .clone()
+        .unwrap_or_else(|| format!("base_a{}_m_s2", a.channel));
+    let column = |name: &str| {
+        table.column(name).map(<[f64]>::to_vec).ok_or_else(|| {
+            CliError::msg(format!(
+                "{} line {}: the header `{}` has no column `{name}` (name the acceleration \
+                 with --record-column; the time column must be `time_s`)",
+                path.display(),
+                table.header_line,
+                table.header.join(",")
+            ))
+        })
+    };
+    Record::new(column("time_s")?, column(&wanted)?)
+        .map_err(|e| CliError::context(path.display(), e))
 }
 
 /// What the run's excitation is, for the summary.
