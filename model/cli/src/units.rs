@@ -227,12 +227,28 @@ pub const DIMENSIONLESS_COLUMNS: &[&str] = &[
     "correlation_beta_zeta",
     "consistent_stable",
     "head_transmissibility_mag",
+    "transmissibility",
+    "curve",
 ];
 
-/// Whether a column name follows the convention: it ends in a unit suffix or is a documented
-/// dimensionless column.
+/// The ending of a dimensionless column that is a quantity divided by a stated reference
+/// (the report's normalised curves).
+pub const NORMALISED_SUFFIX: &str = "_normalised";
+
+/// Whether a column name follows the convention: lower-case ASCII (`N_cm` is not `n_cm`),
+/// ending in a unit suffix or [`NORMALISED_SUFFIX`], or a documented dimensionless column. A
+/// torque unit without its `per_rad` (`_n_cm`, `_n_m`) is refused although it ends in `_cm`
+/// or `_m`.
 pub fn column_has_unit(name: &str) -> bool {
-    DIMENSIONLESS_COLUMNS.contains(&name) || UNIT_SUFFIXES.iter().any(|s| name.ends_with(s))
+    let spelled = name
+        .chars()
+        .all(|c| c.is_ascii_lowercase() || c.is_ascii_digit() || c == '_');
+    let torque_only = name.ends_with("_n_cm") || name.ends_with("_n_m");
+    spelled
+        && !torque_only
+        && (DIMENSIONLESS_COLUMNS.contains(&name)
+            || name.ends_with(NORMALISED_SUFFIX)
+            || UNIT_SUFFIXES.iter().any(|s| name.ends_with(s)))
 }
 
 #[cfg(test)]
@@ -287,6 +303,12 @@ mod tests {
         assert!(column_has_unit("theta_h_mag_rad_per_m_s2"));
         assert!(column_has_unit("coherence"));
         assert!(!column_has_unit("head_ax"));
+        assert!(
+            !column_has_unit("BTHETH_N_cm"),
+            "upper case, and a torque unit alone"
+        );
+        assert!(!column_has_unit("threshold_n_cm"));
+        assert!(column_has_unit("theta_h_mag_normalised"));
         assert!(!column_has_unit("sxx"));
     }
 }

@@ -330,6 +330,16 @@ fn every_column_the_command_writes_names_its_unit() {
         succeeds(&a);
         csvs.push((args.join(" "), csv));
     }
+    // The report's tables and curve files too.
+    let report = d.join("report");
+    succeeds(&["report", "--out", s(&report)]);
+    for entry in std::fs::read_dir(&report).unwrap() {
+        let p = entry.unwrap().path();
+        if p.extension().is_some_and(|e| e == "csv") {
+            csvs.push((format!("report {}", p.display()), p));
+        }
+    }
+    assert!(csvs.len() > 30, "{} files", csvs.len());
     let mut bad = Vec::new();
     for (what, csv) in &csvs {
         let text = std::fs::read_to_string(csv).unwrap();

@@ -52,7 +52,7 @@ pub(super) fn write(page: &mut Page, inp: &Inputs) -> Result<(), CliError> {
     let mut t = Table::new(&[
         "case",
         "treatment",
-        "BTHETH_N_cm",
+        "btheth_n_cm_per_rad",
         "entry",
         "denominator_sign_change_up_to_hz",
     ]);
