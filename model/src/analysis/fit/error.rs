@@ -2,6 +2,8 @@
 
 use std::fmt;
 
+use crate::analysis::readable::readable;
+
 use super::CSV_HEADER;
 use crate::analysis::csv::CsvError;
 use crate::ModelError;
@@ -16,6 +18,15 @@ pub enum FitError {
         /// 1-based line number.
         line: usize,
         /// The line as found.
+        found: String,
+    },
+    /// The header lacks a column a reader by name needs.
+    MissingColumn {
+        /// 1-based line of the header.
+        line: usize,
+        /// The column wanted.
+        wanted: String,
+        /// The header as found.
         found: String,
     },
     /// A line the CSV reader rejects: not three comma-separated fields, a field that is not
@@ -103,15 +114,29 @@ impl fmt::Display for FitError {
             ),
             FitError::BadHeader { line, found } => write!(
                 f,
-                "line {line}: expected the header `{}`, found `{found}`",
-                CSV_HEADER.join(",")
+                "line {line}: expected the header `{}`, found `{}`",
+                CSV_HEADER.join(","),
+                crate::analysis::csv::visible(found)
+            ),
+            FitError::MissingColumn {
+                line,
+                wanted,
+                found,
+            } => write!(
+                f,
+                "line {line}: the header `{}` has no column `{wanted}`",
+                crate::analysis::csv::visible(found)
             ),
             FitError::MalformedRow { error, .. } => write!(f, "{error}"),
             FitError::NonFiniteValue { line, column } => {
                 write!(f, "line {line}: `{column}` is NaN or infinite")
             }
             FitError::NonPositiveFrequency { line, value } => {
-                write!(f, "line {line}: frequency {value} Hz is not positive")
+                write!(
+                    f,
+                    "line {line}: frequency {} Hz is not positive",
+                    readable(*value)
+                )
             }
             FitError::NonIncreasingFrequency {
                 line,
@@ -119,7 +144,9 @@ impl fmt::Display for FitError {
                 value,
             } => write!(
                 f,
-                "line {line}: frequency {value} Hz does not increase (previous {previous} Hz)"
+                "line {line}: frequency {} Hz does not increase (previous {} Hz)",
+                readable(*value),
+                readable(*previous)
             ),
             FitError::TooFewPoints { found, required } => {
                 write!(f, "{found} data points, at least {required} are needed")
