@@ -1,9 +1,7 @@
 //! The spherical chain of the benchmarks, as `lagrangian!` source text for any number of
-//! links: the same language, parser and checks as the models of the `model` crate, so the
-//! chains measured here for N up to 8 (against SymPy) are the very models `Chain1`..`Chain4`
-//! of `model/src/models/chains.rs` for N = 1..4 (a test checks that their derivations agree).
-//! The thesis's HeadNeck4 is not rebuilt here: tests, benchmarks and examples take it from
-//! `model/src/models/head_neck4.rs` through [`crate::lagrangian::source`].
+//! links: the chains measured for N up to 8 (against SymPy) are the very models
+//! `Chain1`..`Chain4` of `model/src/models/chains.rs` for N = 1..4 (a test checks that their
+//! derivations agree).
 
 use crate::lagrangian::check::Checked;
 
