@@ -9,6 +9,9 @@
 //! Sizes up to n = 10 keep the tests fast in a debug build; n = 20..60 are covered by the
 //! benchmarks (`benches/pendulum.rs`) and `examples/pendulum_scale.rs`.
 
+// Matrices are indexed by row and column, as in the equations they check.
+#![allow(clippy::needless_range_loop)]
+
 use derivation::lagrange::{self, Equations};
 use derivation::linearize::{self, Linearization};
 use derivation::{systems, Env, Pool, SymbolId, SymbolKind};
