@@ -1,0 +1,83 @@
+//! Operation counts of the mass-matrix-plus-forcing program of the n-link pendulum on a cart
+//! against SymPy's `cse` of `n_link_pendulum_on_cart(n)` (Kane's method), both counted by one
+//! rule (`codegen::count::count_listing`, the rule of `tests/op_counts.rs`). SymPy's programs
+//! are the dumps of `benches/sympy_peer/pendulum_peer.py`. The counts are deterministic, so
+//! they are pinned here: the README's pendulum table quotes these numbers. n = 20 is the largest
+//! size SymPy finished within a few minutes here (it takes most of this test's time in a debug
+//! build); larger sizes are printed by `examples/pendulum_scale.rs`.
+
+use derivation::codegen::count::count_listing;
+use derivation::{lagrange, pipeline, systems};
+
+fn ours(n: usize) -> usize {
+    let c = systems::pendulum_on_cart(n).unwrap();
+    let mut pool = c.pool;
+    let eq = lagrange::derive(&mut pool, &c.system).unwrap();
+    let prog = pipeline::mass_and_forcing(&mut pool, &eq);
+    let listed = count_listing(&prog.to_plain(&mut pool)).unwrap();
+    assert_eq!(
+        listed,
+        prog.op_count(&mut pool),
+        "listing and shape counts agree"
+    );
+    listed
+}
+
+#[test]
+fn operation_counts_against_sympy_kane_cse() {
+    // (n, SymPy's dump, our count, SymPy's count by our rule)
+    let cases = [
+        (
+            1,
+            include_str!("../benches/sympy_peer/out/pendulum_1_cse.txt"),
+            16,
+            13,
+        ),
+        (
+            2,
+            include_str!("../benches/sympy_peer/out/pendulum_2_cse.txt"),
+            49,
+            51,
+        ),
+        (
+            5,
+            include_str!("../benches/sympy_peer/out/pendulum_5_cse.txt"),
+            261,
+            409,
+        ),
+        (
+            10,
+            include_str!("../benches/sympy_peer/out/pendulum_10_cse.txt"),
+            1121,
+            2164,
+        ),
+        (
+            20,
+            include_str!("../benches/sympy_peer/out/pendulum_20_cse.txt"),
+            5641,
+            12462,
+        ),
+    ];
+    println!("| n | dof | ours | SymPy cse | ratio |");
+    println!("|---:|---:|---:|---:|---:|");
+    let mut wrong = Vec::new();
+    for (n, listing, want_ours, want_theirs) in cases {
+        let theirs = count_listing(listing).unwrap();
+        let mine = ours(n);
+        println!(
+            "| {n} | {} | {mine} | {theirs} | {:.2} |",
+            n + 1,
+            mine as f64 / theirs as f64
+        );
+        if (mine, theirs) != (want_ours, want_theirs) {
+            wrong.push(format!(
+                "n = {n}: ours {mine} (pinned {want_ours}), SymPy {theirs} (pinned {want_theirs})"
+            ));
+        }
+    }
+    assert!(
+        wrong.is_empty(),
+        "operation counts moved; update the README's pendulum table too:\n{}",
+        wrong.join("\n")
+    );
+}
