@@ -11,7 +11,8 @@
 //! the heap's peak and live bytes, counted by a global allocator that wraps the system one. The
 //! timings are one run each (the criterion bench `cargo bench -p derivation --bench pendulum`
 //! gives the medians); the byte counts are exact and deterministic up to the allocator's
-//! requests. With `--listing N` it prints the plain-text program of M and F for n = N instead
+//! requests. It also prints the number of terms of the expanded kinetic energy and residuals,
+//! which is where the cost of derive and linearize grows. With `--listing N` it prints the plain-text program of M and F for n = N instead
 //! (used to check that two processes produce identical text).
 
 use std::alloc::{GlobalAlloc, Layout, System};
@@ -104,6 +105,10 @@ fn measure(n: usize) -> Result<(), String> {
     peaks.push(PEAK.load(Ordering::Relaxed) - base);
     pool.check().map_err(|e| e.to_string())?;
 
+    // The size of the expanded forms, where the cost of derive and linearize grows: the
+    // simplified kinetic energy's terms and the residuals' terms (all equations).
+    let kinetic_terms = pool.terms(eq.kinetic).len();
+    let residual_terms: usize = eq.residual.iter().map(|&r| pool.terms(r).len()).sum();
     let total: f64 = times.iter().map(|t| t.1).sum();
     let stages: Vec<String> = times
         .iter()
@@ -118,7 +123,8 @@ fn measure(n: usize) -> Result<(), String> {
         })
         .collect();
     println!(
-        "n={n:>2} dof={:>2}: {}; total {:.2} ms; ops {}; temporaries {}; live at end {:.1} MiB",
+        "n={n:>2} dof={:>2}: {}; total {:.2} ms; ops {}; temporaries {}; live at end {:.1} MiB; \
+         terms: kinetic {kinetic_terms}, residuals {residual_terms}",
         n + 1,
         stages.join(", "),
         total * 1e3,

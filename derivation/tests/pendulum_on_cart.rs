@@ -292,3 +292,15 @@ fn hanging_stiffness_is_the_textbook_one_for_one_link() {
         assert!(k(i, j).abs() < 1e-12, "K0[{i}][{j}] = {}", k(i, j));
     }
 }
+
+#[test]
+fn the_expanded_kinetic_energy_has_one_term_per_link_pair_and_mass() {
+    // T = m_0 x'^2 / 2 + sum_k m_k |r_k'|^2 / 2 expands into the monomials m_k x'^2,
+    // m_k l_i x' th_i' cos th_i and m_k l_i l_j cos(th_i - th_j) th_i' th_j' for i <= j <= k:
+    // C(n + 3, 3) terms in all. The README's account of where the cost goes quotes this count.
+    for n in [1usize, 2, 5, 10] {
+        let d = derived(n);
+        let want = (n + 1) * (n + 2) * (n + 3) / 6;
+        assert_eq!(d.pool.terms(d.eq.kinetic).len(), want, "n = {n}");
+    }
+}
