@@ -24,6 +24,32 @@ impl Pool {
         self.derivative(id, Wrt::Symbol(s))
     }
 
+    /// The partial derivatives of `id` with respect to every symbol of `wrt`, equal to
+    /// `wrt.map(|s| self.diff(id, s))`. For a sum it makes one pass over the terms and
+    /// differentiates each only with respect to the symbols it contains: `diff` of a sum is the
+    /// canonical sum of the terms' derivatives, and a term free of `s` contributes zero, which
+    /// the canonical sum drops, so the results are the same expressions. `diff` one symbol at a
+    /// time visits every term for every symbol instead: for Lagrange's equations of the n-link
+    /// pendulum on a cart, `2n` passes over a kinetic energy of `O(n^3)` terms.
+    pub fn gradient(&mut self, id: Id, wrt: &[SymbolId]) -> Vec<Id> {
+        if !matches!(self.node(id), Node::Add(_)) {
+            return wrt.iter().map(|&s| self.diff(id, s)).collect();
+        }
+        // Looked up only, never iterated: no hash order reaches the result.
+        let index: HashMap<SymbolId, usize> =
+            wrt.iter().enumerate().map(|(i, &s)| (s, i)).collect();
+        let mut parts: Vec<Vec<Id>> = vec![Vec::new(); wrt.len()];
+        for t in self.terms(id) {
+            for s in self.free_symbols(t) {
+                if let Some(&i) = index.get(&s) {
+                    let d = self.diff(t, s);
+                    parts[i].push(d);
+                }
+            }
+        }
+        parts.into_iter().map(|p| self.sum(p)).collect()
+    }
+
     /// Total time derivative by the chain rule.
     pub fn dt(&mut self, id: Id) -> Id {
         self.derivative(id, Wrt::Time)
@@ -171,5 +197,49 @@ impl Pool {
             terms.push(self.mul(dp, delta));
         }
         self.sum(terms)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use crate::parse::{parse_scalar, Scope};
+    use crate::{Pool, Symbol, SymbolKind};
+
+    #[test]
+    fn gradient_is_diff_symbol_by_symbol() {
+        let mut pool = Pool::new();
+        for (i, c) in ["a", "b"].iter().enumerate() {
+            pool.intern_symbol(Symbol::coordinate(c, i as u32));
+        }
+        let scope = Scope::mechanics(&["m", "l", "g"], &["a", "b"], &["x"]);
+        for text in [
+            "m / 2 * (dt(a)^2 + l^2 * dt(b)^2 + 2 * l * cos(a - b) * dt(a) * dt(b)) \
+             - m * g * l * cos(b) + 3/2 * x * sin(a)^2 + dt(x) * dt(a)",
+            "sin(a) * cos(b)",
+            "m",
+        ] {
+            let e = parse_scalar(&mut pool, &scope, text).unwrap();
+            let e = pool.simplify(e);
+            let mut wrt = Vec::new();
+            for name in ["a", "b"] {
+                for order in 0..=2 {
+                    let s = pool.find_symbol(name, SymbolKind::Coordinate, 0).unwrap();
+                    wrt.push(pool.differentiated_symbol(s, order));
+                }
+            }
+            wrt.push(pool.find_symbol("m", SymbolKind::Parameter, 0).unwrap());
+            // The gradient in a copy taken before any derivative was memoized.
+            let mut copy = pool.clone();
+            let all_at_once = copy.gradient(e, &wrt);
+            for (k, &s) in wrt.iter().enumerate() {
+                let d = pool.diff(e, s);
+                assert_eq!(
+                    pool.to_plain(d),
+                    copy.to_plain(all_at_once[k]),
+                    "d/d{} of {text}",
+                    pool.symbol(s).source()
+                );
+            }
+        }
     }
 }

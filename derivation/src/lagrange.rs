@@ -203,29 +203,6 @@ impl Pool {
     }
 }
 
-/// `dL/ds` for every symbol `s` of `wrt`, in one pass over the terms of the sum `l`: each term
-/// is differentiated only with respect to the symbols it contains. `pool.diff(l, s)` is the
-/// canonical sum of the terms' derivatives, and a term free of `s` contributes zero, which the
-/// canonical sum drops, so the result is the same expression; but `diff` visits every term for
-/// every symbol, `2n` passes over an expanded kinetic energy of `O(n^3)` terms for the n-link
-/// pendulum, which dominated its derivation.
-fn gradient(pool: &mut Pool, l: Id, wrt: &[SymbolId]) -> Vec<Id> {
-    if !matches!(pool.node(l), Node::Add(_)) {
-        return wrt.iter().map(|&s| pool.diff(l, s)).collect();
-    }
-    let index: HashMap<SymbolId, usize> = wrt.iter().enumerate().map(|(i, &s)| (s, i)).collect();
-    let mut parts: Vec<Vec<Id>> = vec![Vec::new(); wrt.len()];
-    for t in pool.terms(l) {
-        for s in pool.free_symbols(t) {
-            if let Some(&i) = index.get(&s) {
-                let d = pool.diff(t, s);
-                parts[i].push(d);
-            }
-        }
-    }
-    parts.into_iter().map(|p| pool.sum(p)).collect()
-}
-
 /// Derives and splits Lagrange's equations.
 pub fn derive(pool: &mut Pool, sys: &MechanicalSystem) -> Result<Equations, DeriveError> {
     let n = sys.coordinates.len();
@@ -262,7 +239,8 @@ pub fn derive(pool: &mut Pool, sys: &MechanicalSystem) -> Result<Equations, Deri
 
     let lagrangian = pool.sub(kinetic, potential);
     let wrt: Vec<SymbolId> = vel.iter().chain(&sys.coordinates).copied().collect();
-    let gradient = gradient(pool, lagrangian, &wrt);
+    // One pass over the terms of L for all 2n partial derivatives (see `Pool::gradient`).
+    let gradient = pool.gradient(lagrangian, &wrt);
     let mut residual = Vec::with_capacity(n);
     let mut dissipative = Vec::with_capacity(n);
     for i in 0..n {

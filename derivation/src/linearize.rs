@@ -91,9 +91,10 @@ pub fn linearize(pool: &mut Pool, eq: &Equations, channels: &[SymbolId]) -> Line
         velocity_map.remove(&eq.velocities[i]);
     }
     for i in 0..n {
+        // Each row's derivatives in one pass over the residual's terms (`Pool::gradient`).
+        let k_row = pool.gradient(statics[i], &eq.coordinates);
         for j in 0..n {
-            let d = pool.diff(statics[i], eq.coordinates[j]);
-            let d = pool.substitute(d, &at_op);
+            let d = pool.substitute(k_row[j], &at_op);
             k0[i][j] = pool.simplify(d);
             let m = pool.substitute(eq.mass[i][j], &at_op);
             m0[i][j] = pool.simplify(m);
@@ -101,13 +102,13 @@ pub fn linearize(pool: &mut Pool, eq: &Equations, channels: &[SymbolId]) -> Line
         let r = pool.substitute(statics[i], &at_op);
         r0.push(pool.simplify(r));
         let with_velocity = pool.substitute(eq.residual[i], &velocity_map);
+        let c_row = pool.gradient(with_velocity, &eq.velocities);
         for j in 0..n {
-            let d = pool.diff(with_velocity, eq.velocities[j]);
-            let d = pool.substitute(d, &at_op);
+            let d = pool.substitute(c_row[j], &at_op);
             c0[i][j] = pool.simplify(d);
         }
-        for (c, &a) in chan_acc.iter().enumerate() {
-            let d = pool.diff(eq.residual[i], a);
+        let b_row = pool.gradient(eq.residual[i], &chan_acc);
+        for (c, &d) in b_row.iter().enumerate() {
             let d = pool.substitute(d, &at_op);
             b0[i][c] = pool.simplify(d);
         }
