@@ -8,6 +8,7 @@
 use std::collections::HashMap;
 
 use crate::expr::{Func, Id, Node, Pool, SymbolId};
+use crate::fast_hash::FastMap;
 use crate::number::Rational;
 use crate::symbol::SymbolKind;
 
@@ -147,13 +148,13 @@ impl Pool {
 
     /// Replaces symbols by expressions (simultaneously), rebuilding canonically.
     pub fn substitute(&mut self, id: Id, map: &HashMap<SymbolId, Id>) -> Id {
-        let mut memo = HashMap::new();
+        let mut memo = FastMap::default();
         self.substitute_memo(id, map, &mut memo)
     }
 
     /// Substitutes in several expressions sharing one memo table.
     pub fn substitute_many(&mut self, ids: &[Id], map: &HashMap<SymbolId, Id>) -> Vec<Id> {
-        let mut memo = HashMap::new();
+        let mut memo = FastMap::default();
         ids.iter()
             .map(|&id| self.substitute_memo(id, map, &mut memo))
             .collect()
@@ -163,7 +164,7 @@ impl Pool {
         &mut self,
         id: Id,
         map: &HashMap<SymbolId, Id>,
-        memo: &mut HashMap<Id, Id>,
+        memo: &mut FastMap<Id, Id>,
     ) -> Id {
         if let Some(&v) = memo.get(&id) {
             return v;

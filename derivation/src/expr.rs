@@ -17,9 +17,9 @@
 //! Products of sums are *not* distributed at construction (that is [`Pool::expand`]), except
 //! a bare number times a sum, as in `2 (x + y) = 2 x + 2 y`.
 
-use std::collections::HashMap;
 use std::fmt;
 
+use crate::fast_hash::{FastMap, FastSet};
 use crate::number::{Number, Overflow, Rational};
 use crate::symbol::Symbol;
 
@@ -113,15 +113,15 @@ impl std::error::Error for BuildError {}
 #[derive(Debug, Clone)]
 pub struct Pool {
     nodes: Vec<Node>,
-    index: HashMap<Node, Id>,
+    index: FastMap<Node, Id>,
     symbols: Vec<Symbol>,
-    symbol_index: HashMap<(String, crate::symbol::SymbolKind, u8), SymbolId>,
+    symbol_index: FastMap<(String, crate::symbol::SymbolKind, u8), SymbolId>,
     error: Option<BuildError>,
-    monomial_of: HashMap<Id, Id>,
-    pub(crate) expand_memo: HashMap<Id, Id>,
-    pub(crate) trig_memo: HashMap<Id, Id>,
-    pub(crate) dt_memo: HashMap<Id, Id>,
-    pub(crate) diff_memo: HashMap<(Id, SymbolId), Id>,
+    monomial_of: FastMap<Id, Id>,
+    pub(crate) expand_memo: FastMap<Id, Id>,
+    pub(crate) trig_memo: FastMap<Id, Id>,
+    pub(crate) dt_memo: FastMap<Id, Id>,
+    pub(crate) diff_memo: FastMap<(Id, SymbolId), Id>,
 }
 
 impl Default for Pool {
@@ -139,15 +139,15 @@ impl Pool {
     pub fn new() -> Pool {
         let mut p = Pool {
             nodes: Vec::new(),
-            index: HashMap::new(),
+            index: FastMap::default(),
             symbols: Vec::new(),
-            symbol_index: HashMap::new(),
+            symbol_index: FastMap::default(),
             error: None,
-            monomial_of: HashMap::new(),
-            expand_memo: HashMap::new(),
-            trig_memo: HashMap::new(),
-            dt_memo: HashMap::new(),
-            diff_memo: HashMap::new(),
+            monomial_of: FastMap::default(),
+            expand_memo: FastMap::default(),
+            trig_memo: FastMap::default(),
+            dt_memo: FastMap::default(),
+            diff_memo: FastMap::default(),
         };
         let z = p.intern(Node::Rational(Rational::ZERO));
         let o = p.intern(Node::Rational(Rational::ONE));
@@ -428,7 +428,7 @@ impl Pool {
 
     /// Canonical sum of any number of terms.
     pub fn sum(&mut self, terms: impl IntoIterator<Item = Id>) -> Id {
-        let mut coeffs: HashMap<Id, Number> = HashMap::new();
+        let mut coeffs: FastMap<Id, Number> = FastMap::default();
         let mut order: Vec<Id> = Vec::new();
         let mut stack: Vec<(Number, Id)> = terms
             .into_iter()
@@ -509,7 +509,7 @@ impl Pool {
     /// Canonical product of any number of factors.
     pub fn product(&mut self, factors: impl IntoIterator<Item = Id>) -> Id {
         let mut coeff = Number::Rational(Rational::ONE);
-        let mut exps: HashMap<Id, Rational> = HashMap::new();
+        let mut exps: FastMap<Id, Rational> = FastMap::default();
         let mut order: Vec<Id> = Vec::new();
         let mut work: Vec<Id> = factors.into_iter().collect();
         work.reverse();
@@ -749,7 +749,7 @@ impl Pool {
 
     /// Whether any symbol of the expression satisfies the predicate.
     pub fn any_symbol(&self, id: Id, pred: &mut impl FnMut(SymbolId) -> bool) -> bool {
-        let mut seen = std::collections::HashSet::new();
+        let mut seen = FastSet::default();
         let mut stack = vec![id];
         while let Some(n) = stack.pop() {
             if !seen.insert(n) {

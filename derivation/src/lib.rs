@@ -37,6 +37,7 @@ pub mod equation_layout;
 pub mod eval;
 pub mod expand;
 pub mod expr;
+mod fast_hash;
 pub mod lagrange;
 pub mod lagrangian;
 pub mod linearize;
