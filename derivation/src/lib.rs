@@ -16,11 +16,13 @@
 //! * semantic equality of expressions ([`equality`]) and the layout of equations in term groups
 //!   ([`equation_layout`], the layout of the thesis's Tables 3 and 4);
 //! * the `lagrangian!` macro pipeline, parse -> check -> derive -> emit ([`lagrangian`]), and
-//!   the spherical chain generator of the benchmarks ([`systems`]).
+//!   the benchmark families as model source: the spherical chain and the n-link pendulum on a
+//!   cart ([`systems`]).
 //!
 //! Determinism: every output (printed equations, generated code, operation counts) depends only
 //! on the input, never on a hash seed. Hash maps in this crate are memo tables, interning indices
-//! and substitution maps that are only looked up; the two places that iterate one
+//! and substitution maps that are only looked up (the pool's own hash with a fixed,
+//! seedless multiply-rotate hasher, `fast_hash`, for speed); the two places that iterate one
 //! (`codegen::factorize`, `print::factor`) reduce it by the structural total order
 //! ([`Pool::cmp`]), and the `lagrangian` pipeline keeps declarations and sections in
 //! declaration order or in `BTreeMap`s.
