@@ -36,9 +36,12 @@ impl Pool {
         if !matches!(self.node(id), Node::Add(_)) {
             return wrt.iter().map(|&s| self.diff(id, s)).collect();
         }
-        // Looked up only, never iterated: no hash order reaches the result.
-        let index: HashMap<SymbolId, usize> =
-            wrt.iter().enumerate().map(|(i, &s)| (s, i)).collect();
+        // Each symbol's first position in `wrt`. Looked up only, never iterated: no hash order
+        // reaches the result.
+        let mut index: HashMap<SymbolId, usize> = HashMap::new();
+        for (i, &s) in wrt.iter().enumerate() {
+            index.entry(s).or_insert(i);
+        }
         let mut parts: Vec<Vec<Id>> = vec![Vec::new(); wrt.len()];
         for t in self.terms(id) {
             for s in self.free_symbols(t) {
@@ -48,7 +51,13 @@ impl Pool {
                 }
             }
         }
-        parts.into_iter().map(|p| self.sum(p)).collect()
+        let mut out: Vec<Id> = Vec::with_capacity(wrt.len());
+        for (i, p) in parts.into_iter().enumerate() {
+            let first = index[&wrt[i]];
+            let d = if first == i { self.sum(p) } else { out[first] };
+            out.push(d);
+        }
+        out
     }
 
     /// Total time derivative by the chain rule.
@@ -229,6 +238,8 @@ mod tests {
                 }
             }
             wrt.push(pool.find_symbol("m", SymbolKind::Parameter, 0).unwrap());
+            // A symbol given twice gets its derivative twice.
+            wrt.push(wrt[0]);
             // The gradient in a copy taken before any derivative was memoized.
             let mut copy = pool.clone();
             let all_at_once = copy.gradient(e, &wrt);
