@@ -238,12 +238,15 @@ pub fn derive(pool: &mut Pool, sys: &MechanicalSystem) -> Result<Equations, Deri
     check_energies(pool, kinetic, potential, dissipation, &vel)?;
 
     let lagrangian = pool.sub(kinetic, potential);
+    let wrt: Vec<SymbolId> = vel.iter().chain(&sys.coordinates).copied().collect();
+    // One pass over the terms of L for all 2n partial derivatives (see `Pool::gradient`).
+    let gradient = pool.gradient(lagrangian, &wrt);
     let mut residual = Vec::with_capacity(n);
     let mut dissipative = Vec::with_capacity(n);
     for i in 0..n {
-        let p = pool.diff(lagrangian, vel[i]);
+        let p = gradient[i];
         let dp = pool.dt(p);
-        let dl = pool.diff(lagrangian, sys.coordinates[i]);
+        let dl = gradient[n + i];
         let conservative = pool.sub(dp, dl);
         let conservative = pool.simplify(conservative);
         let dd = pool.diff(dissipation, vel[i]);
