@@ -45,6 +45,13 @@ pub fn parse_text_target(data: &[u8]) {
     let Ok(Value::Scalar(id)) = parse_text(&mut pool, &scope, text) else {
         return;
     };
+    // An exact constant that overflowed (`2^3^25`) is folded to a float, possibly `inf`, and
+    // recorded in the pool: the documented contract is that the caller checks at its boundary
+    // (`Pool::check`, as `pipeline` and `lagrange` do), and an expression built with an error
+    // is not promised to print back. The fuzzer's first finding was exactly that case.
+    if pool.check().is_err() {
+        return;
+    }
     let plain = pool.to_plain(id);
     let _ = pool.to_latex(id);
     if let Err(e) = parse_text(&mut pool, &scope, &plain) {
