@@ -86,3 +86,24 @@ fn csv_corpus_never_panics() {
 fn config_corpus_never_panics() {
     replay("config", targets::config_target);
 }
+
+/// The class of the `parse_text` finding (a constant that overflows to `inf`, or a division by
+/// a float zero) in the macro: its pipeline checks the pool, so the model is a compile error
+/// rather than generated code holding `inf` or `NaN`.
+#[test]
+fn a_non_finite_constant_in_a_model_is_a_compile_error() {
+    for (energy, why) in [
+        ("m / 2 * dt(u)^2 * 2^3^25", "overflowed"),
+        ("m / 2 * dt(u)^2 / 0.0", "non-finite value: inf"),
+    ] {
+        let src = format!(
+            "Blowup {{ coordinates {{ u }} parameters {{ m > 0, k > 0 }} \
+             kinetic = {energy}; potential = k / 2 * u^2; }}"
+        );
+        let out = derivation::lagrangian::generate(src.parse().expect("tokens")).to_string();
+        assert!(
+            out.contains("compile_error") && out.contains(why),
+            "{energy}: {out}"
+        );
+    }
+}

@@ -3,7 +3,7 @@
 classified against its declared expected outcome.
 
     tools/trial/run.py [--bin target/release/headneck] [--timeout 20] [--csv results.csv]
-                       [--only REGEX] [--list] [--keep DIR] [--jobs 2]
+                       [--only REGEX] [--list] [--keep DIR] [--jobs 2] [--compare OLD.csv]
 
 Inputs come from two tables beside this script (see README.md here):
   cases.tsv     hand-written inputs, one per line
@@ -431,6 +431,7 @@ def main():
     ap.add_argument("--list", action="store_true", help="list the inputs and exit")
     ap.add_argument("--keep", help="keep each input's directory under this one")
     ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--compare", help="an earlier results CSV: list the inputs whose outcome changed")
     a = ap.parse_args()
     flags = read_flags()
     inputs = cases() + extremes()
@@ -493,6 +494,15 @@ def main():
     for k in sorted(by_class):
         print("  %-26s %s" % (k, ", ".join("%s %d" % kv for kv in sorted(by_class[k].items()))))
     print("\nper-input results: %s" % a.csv)
+    if a.compare:
+        with open(a.compare, newline="", encoding="utf-8") as f:
+            before = {r["id"]: r["outcome"] for r in csv.DictReader(f)}
+        changed = [(inp.id, before[inp.id], klass) for inp, klass, *_ in results
+                   if inp.id in before and before[inp.id] != klass]
+        new = [inp.id for inp, *_ in results if inp.id not in before]
+        print("\nchanged since %s: %d (%d inputs new)" % (a.compare, len(changed), len(new)))
+        for ident, was, now in changed:
+            print("  %-44s %-12s -> %s" % (ident, was, now))
 
 
 if __name__ == "__main__":
