@@ -1,13 +1,13 @@
 //! The fuzz targets' saved corpus as a stable regression test: every file under
 //! `tests/fuzz-corpus/<target>/` goes through the very function the cargo-fuzz target of that
 //! name calls (`fuzz/src/lib.rs`, included below), and must come back without a panic. The
-//! corpus is the fuzzer's minimized set after the runs reported in README's "Fuzzing"
-//! paragraph, plus every input that once crashed a target (named `crash-*`).
+//! corpus (written by `fuzz/refresh-corpus.sh`) is the seeds from the repository's own inputs,
+//! a sample of the libFuzzer-minimized corpus of the runs reported in README's "Fuzzing"
+//! section (`min-*`), and every input that once failed a target (`crash-*`).
 
 use std::path::{Path, PathBuf};
 
 #[path = "../../fuzz/src/lib.rs"]
-#[allow(dead_code)]
 mod targets;
 
 /// The files of one target's corpus, sorted (at least one: an empty corpus tests nothing).
