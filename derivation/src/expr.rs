@@ -96,13 +96,26 @@ pub enum BuildError {
     Overflow,
     /// A division by exact zero, or a non-finite float literal.
     NonFinite(String),
+    /// An expansion would produce more than [`MAX_EXPANDED_TERMS`] terms (a huge power of a
+    /// sum, say); the expression was kept unexpanded so that construction could go on.
+    TooLarge(String),
 }
+
+/// The most terms one expansion step may produce. A model of this project's size stays far
+/// below it (the 61-DOF pendulum's largest residual has about 153 000 terms, built from many
+/// small products); a power such as `(u + m)^666666666` would otherwise allocate gigabytes
+/// before failing.
+pub const MAX_EXPANDED_TERMS: u64 = 1 << 21;
 
 impl fmt::Display for BuildError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             BuildError::Overflow => write!(f, "{Overflow}"),
             BuildError::NonFinite(what) => write!(f, "non-finite value: {what}"),
+            BuildError::TooLarge(what) => write!(
+                f,
+                "expansion too large: {what} would give more than {MAX_EXPANDED_TERMS} terms"
+            ),
         }
     }
 }
@@ -193,7 +206,7 @@ impl Pool {
         }
     }
 
-    fn record(&mut self, e: BuildError) {
+    pub(crate) fn record(&mut self, e: BuildError) {
         if self.error.is_none() {
             self.error = Some(e);
         }

@@ -95,6 +95,9 @@ fn a_non_finite_constant_in_a_model_is_a_compile_error() {
     for (energy, why) in [
         ("m / 2 * dt(u)^2 * 2^3^25", "overflowed"),
         ("m / 2 * dt(u)^2 / 0.0", "non-finite value: inf"),
+        // The fuzzer's memory finding (fuzz/findings/lagrangian-huge-power): the expansion is
+        // bounded, so the power is an error instead of a 2.67 GB allocation.
+        ("m / 2 * dt(u)^2 * (u + m)^666666666", "expansion too large"),
     ] {
         let src = format!(
             "Blowup {{ coordinates {{ u }} parameters {{ m > 0, k > 0 }} \
