@@ -240,7 +240,7 @@ def fixtures(d):
     write("empty.csv", "")
     write("latin1.csv", b"time_s,input,output\n0,1,\xe9\n", mode="wb")
     # Parameter files.
-    write("b30.toml", "[assumptions]\n{K:beta_theta_n} = 30.0\n")
+    write("b30.toml", "[assumptions]\n{K:beta_theta_n} = 3000.0\n")
     write("top_high.toml", "[helmets.top]\n{K:mass_kg} = 2.0\n[helmets.high]\n{K:mass_kg} = 3.0\n")
     write("cg_below.toml", "[aviator.head]\n{K:location_cm} = [2.4, 0.0, -15.2]\n")
     write("gravity_huge.toml", "[assumptions]\n{K:gravity} = 1e308\n")
