@@ -85,6 +85,7 @@ fn undamped_free_motion_on_a_resting_t1_conserves_energy() {
     let e = traj.total_energy();
     let kmax = traj.energy.iter().map(|e| e.kinetic).fold(0.0f64, f64::max);
     let drift = e.iter().map(|v| (v - e[0]).abs()).fold(0.0f64, f64::max);
+    eprintln!("energy drift {drift:e} J against peak kinetic energy {kmax:e} J");
     assert!(
         kmax > 1e-3,
         "the motion is not trivial: peak kinetic energy {kmax}"
@@ -154,6 +155,7 @@ fn check_against_finite_differences(p: &CervicalSpineParameters, q0: &Q, label: 
     );
     let tol = |m: f64| 1e-8 * (m + r0.norm());
     let column = |f: &dyn Fn(&Q) -> Q, e: Q| (f(&e) - f(&(-e))) / (2.0 * h);
+    let mut worst = 0.0f64;
     for j in 0..24 {
         let mut e = zero;
         e[j] = h;
@@ -162,6 +164,7 @@ fn check_against_finite_differences(p: &CervicalSpineParameters, q0: &Q, label: 
             e,
         );
         let err = (fd - lin.k0.column(j)).norm();
+        worst = worst.max(err / lin.k0.norm());
         assert!(err < tol(lin.k0.norm()), "{label}: K0 column {j}: {err:e}");
         let fd = column(&|d| CervicalSpine::residual(p, q0, d, &zero, &rest), e);
         let err = (fd - lin.c0.column(j)).norm();
@@ -170,6 +173,7 @@ fn check_against_finite_differences(p: &CervicalSpineParameters, q0: &Q, label: 
         let err = (fd - lin.m0.column(j)).norm();
         assert!(err < tol(lin.m0.norm()), "{label}: M0 column {j}: {err:e}");
     }
+    eprintln!("{label}: largest K0 column error {worst:e} of |K0|");
     assert!(lin.c0.norm() > 0.1, "{label}: the dampers enter C0");
     for c in 0..3 {
         let at = |a: f64| {
