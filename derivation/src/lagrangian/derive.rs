@@ -66,6 +66,63 @@ pub struct Programs {
     /// Per output channel: `value0`, then per coordinate `p_q`, `a_qdd`, `a_qd`, `a_q`, then
     /// per channel `p_base`, `a_base`: `linearize_outputs`.
     pub output_linear: Compiled,
+    /// The linearization and its non-zero derivatives in the parameters, in one program:
+    /// `linearize_with_sensitivities`.
+    pub sensitivity: Sensitivity,
+}
+
+/// One of the five parts of the linearization `M0, C0, K0, B0, r0`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Part {
+    /// `M0`.
+    Mass,
+    /// `C0`.
+    Damping,
+    /// `K0`.
+    Stiffness,
+    /// `B0`.
+    Input,
+    /// `r0` (column 0).
+    Residual,
+}
+
+impl Part {
+    /// The field of `::model::Linearization` that holds this part.
+    pub fn field(self) -> &'static str {
+        match self {
+            Part::Mass => "m0",
+            Part::Damping => "c0",
+            Part::Stiffness => "k0",
+            Part::Input => "b0",
+            Part::Residual => "r0",
+        }
+    }
+}
+
+/// Where one output of the sensitivity program goes: `d part[row][col] / d parameter`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Slot {
+    /// Parameter index (declaration order).
+    pub parameter: usize,
+    /// The matrix.
+    pub part: Part,
+    /// Row.
+    pub row: usize,
+    /// Column (0 for `r0`).
+    pub col: usize,
+}
+
+/// The program of `linearize_with_sensitivities`: the outputs of [`Programs::linear`] in the
+/// same order, then one output per [`Slot`] (parameter by parameter in declaration order, each
+/// `M0, C0, K0, B0, r0` row-major). Derivatives that simplify to zero have no slot: the
+/// generated function leaves them at zero. One joint CSE shares the sines, cosines and
+/// products of the matrices with their derivatives.
+#[derive(Debug, Clone)]
+pub struct Sensitivity {
+    /// The program.
+    pub compiled: Compiled,
+    /// Where each derivative output goes.
+    pub slots: Vec<Slot>,
 }
 
 /// A checked and derived model: everything the emitter needs.
@@ -116,6 +173,7 @@ pub fn derive(checked: Checked) -> Result<Built, syn::Error> {
         &outputs,
         &d.coordinate_symbols,
         &d.channel_symbols,
+        &d.parameter_symbols,
     );
     Ok(Built {
         pool,
@@ -195,6 +253,7 @@ fn programs(
     outputs: &[OutputChannel],
     coordinates: &[SymbolId],
     channels: &[SymbolId],
+    parameters: &[SymbolId],
 ) -> Programs {
     let eq = &derived.equations;
     let n = coordinates.len();
@@ -231,6 +290,7 @@ fn programs(
     let outputs_prog = compile(pool, &value_outs);
     let output_linear = output_linearization(pool, derived, outputs, coordinates, channels);
     let output_linear = compile(pool, &output_linear);
+    let sensitivity = sensitivity(pool, derived, parameters);
     Programs {
         mass,
         mass_and_rest,
@@ -238,6 +298,49 @@ fn programs(
         linear,
         outputs: outputs_prog,
         output_linear,
+        sensitivity,
+    }
+}
+
+/// The linearization and its derivatives in every parameter: `d/dp` of each entry of `M0`,
+/// `C0`, `K0`, `B0` and `r0` (exact: the entries are closed-form in the parameters and the
+/// operating point), simplified, compiled jointly with the entries themselves.
+pub fn sensitivity(pool: &mut Pool, derived: &Derived, parameters: &[SymbolId]) -> Sensitivity {
+    let lin = &derived.linear;
+    let mut outs = linearization_outputs(derived);
+    let mut slots = Vec::new();
+    let residual: Vec<Vec<Id>> = lin.r0.iter().map(|&r| vec![r]).collect();
+    let zero = pool.zero();
+    for (k, &p) in parameters.iter().enumerate() {
+        for (part, matrix) in [
+            (Part::Mass, &lin.m0),
+            (Part::Damping, &lin.c0),
+            (Part::Stiffness, &lin.k0),
+            (Part::Input, &lin.b0),
+            (Part::Residual, &residual),
+        ] {
+            for (row, entries) in matrix.iter().enumerate() {
+                for (col, &e) in entries.iter().enumerate() {
+                    let d = pool.diff(e, p);
+                    let d = pool.simplify(d);
+                    if d == zero {
+                        continue;
+                    }
+                    let name = format!("d{k}_{}_{row}_{col}", part.field());
+                    outs.push((name, d));
+                    slots.push(Slot {
+                        parameter: k,
+                        part,
+                        row,
+                        col,
+                    });
+                }
+            }
+        }
+    }
+    Sensitivity {
+        compiled: compile(pool, &outs),
+        slots,
     }
 }
 

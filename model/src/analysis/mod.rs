@@ -9,6 +9,7 @@ pub mod fit;
 pub mod frf;
 pub mod modal;
 pub mod random;
+pub mod sensitivity;
 pub mod simulate;
 pub mod spectra;
 pub mod stability;

@@ -2,10 +2,12 @@
 //! parameter sets, energies, linearizations and output values, and the typed errors.
 
 mod error;
+mod sensitivity;
 mod solve;
 mod types;
 
 pub use error::ModelError;
+pub use sensitivity::LinearSensitivity;
 pub use solve::{solve_accelerations, MASS_PIVOT_RATIO_MIN};
 pub use types::{Base, Energy, Linearization, OutputLinearization, Outputs};
 

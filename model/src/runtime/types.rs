@@ -64,6 +64,20 @@ pub struct Linearization<const N: usize, const C: usize> {
     pub r0: SVector<f64, N>,
 }
 
+impl<const N: usize, const C: usize> Linearization<N, C> {
+    /// Every matrix and `r0` zero (the starting value of generated code that fills in only
+    /// the non-zero entries).
+    pub fn zeros() -> Self {
+        Linearization {
+            m0: SMatrix::zeros(),
+            c0: SMatrix::zeros(),
+            k0: SMatrix::zeros(),
+            b0: SMatrix::zeros(),
+            r0: SVector::zeros(),
+        }
+    }
+}
+
 /// Output values with their first and second time derivatives.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs<const K: usize> {

@@ -12,6 +12,7 @@ pub mod model_impl;
 pub mod model_type;
 pub mod outputs;
 pub mod parameters;
+pub mod sensitivity;
 pub mod text;
 
 use std::collections::HashMap;
@@ -169,6 +170,8 @@ pub struct Codes {
     pub outputs: Code,
     /// `linearize_outputs`.
     pub output_linear: Code,
+    /// `linearize_with_sensitivities`.
+    pub sensitivity: Code,
 }
 
 impl Codes {
@@ -183,6 +186,7 @@ impl Codes {
             linear: code(pool, &inputs, &p.linear),
             outputs: code(pool, &inputs, &p.outputs),
             output_linear: code(pool, &inputs, &p.output_linear),
+            sensitivity: code(pool, &inputs, &p.sensitivity.compiled),
         }
     }
 }
@@ -199,6 +203,9 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let outputs = outputs::items(&cx, &codes);
     let constants = model_type::constants(b, &codes);
     let model_impl = model_impl::item(&cx, b, &text);
+    let np = b.declarations.parameters.len();
+    let sensitivity = sensitivity::items(&cx, &codes, &b.programs.sensitivity.slots, np);
+    let sensitivity_impl = sensitivity::trait_impl(&cx, np);
     let name = &cx.name;
     // The generated arithmetic is parenthesized by construction and index-heavy; these lints
     // are about hand-written style, not about its correctness.
@@ -221,8 +228,10 @@ pub fn emit(b: &mut Built) -> TokenStream {
             #functions
             #linearization
             #outputs
+            #sensitivity
         }
 
         #model_impl
+        #sensitivity_impl
     }
 }

@@ -70,6 +70,7 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
         ("linearize", codes.linear.ops),
         ("outputs", codes.outputs.ops),
         ("linearize_outputs", codes.output_linear.ops),
+        ("linearize_with_sensitivities", codes.sensitivity.ops),
     ]
     .iter()
     .map(|(f, o)| {
@@ -80,7 +81,7 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
     t.extend(quote! {
         /// Operation count of each generated function (binary `+ - * /`, negations and
         /// calls count one; integer powers count their multiplications).
-        pub const OPERATION_COUNTS: [(&'static str, usize); 7] = [#(#ops),*];
+        pub const OPERATION_COUNTS: [(&'static str, usize); 8] = [#(#ops),*];
     });
     t
 }
