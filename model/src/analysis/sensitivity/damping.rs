@@ -95,23 +95,10 @@ pub fn damped_sensitivity<const N: usize, const C: usize, const P: usize>(
     let mut d_natural_hz = SMatrix::<f64, N, P>::zeros();
     let mut d_ratios = SMatrix::<f64, N, P>::zeros();
     let one = Complex::new(1.0, 0.0);
-    for (i, &s) in eigenvalues.iter().enumerate() {
-        let q = complex(&lin.m0, s * s) + complex(&c, s) + complex(&lin.k0, one);
-        let svd = q.svd(true, true);
-        let (u, vt) = match (svd.u, svd.v_t) {
-            (Some(u), Some(vt)) => (u, vt),
-            _ => {
-                return Err(SensitivityError::Analysis(
-                    crate::analysis::AnalysisError::Eigen(
-                        "the SVD of the dynamic stiffness returned no vectors".into(),
-                    ),
-                ))
-            }
-        };
-        let imin = svd.singular_values.imin();
-        // Q = U S V^H: x = V e_min (right null vector); y^T = conj(u_min)^T (left).
-        let x = vt.row(imin).adjoint();
-        let y = u.column(imin).map(|z| z.conj());
+    let mut eigenvalues = eigenvalues;
+    for (i, s) in eigenvalues.iter_mut().enumerate() {
+        let (x, y) = refine(s, &lin.m0, &c, &lin.k0)?;
+        let s = *s;
         let dq_ds = complex(&lin.m0, s * 2.0) + complex(&c, one);
         let denominator = (y.transpose() * &dq_ds * &x)[(0, 0)];
         let mag = s.norm();
@@ -124,6 +111,7 @@ pub fn damped_sensitivity<const N: usize, const C: usize, const P: usize>(
             d_ratios[(i, k)] = -ds.re / mag + s.re * domega / (mag * mag);
         }
     }
+    let magnitudes: Vec<f64> = eigenvalues.iter().map(|s| s.norm()).collect();
     Ok(DampedSensitivity {
         eigenvalues,
         natural_hz: std::array::from_fn(|i| magnitudes[i] / two_pi),
@@ -132,6 +120,56 @@ pub fn damped_sensitivity<const N: usize, const C: usize, const P: usize>(
         d_natural_hz,
         d_ratios,
     })
+}
+
+/// Newton steps refining an eigenvalue of `Q(s) = s^2 M + s C + K` in place, returning its
+/// right and left null vectors `x`, `y` (unit length, from the SVD of `Q(s)` at its smallest
+/// singular value). The eigenvalues of the first-order state matrix carry absolute errors of
+/// about `1e-16 |A|` times the eigenvector condition (~`|s|` for the unscaled companion
+/// form), which is a relative error of up to ~1e-10 in a small `Re(s)`; two steps of
+/// `s <- s - y^T Q(s) x / y^T Q'(s) x` (quadratically convergent) bring `s` to the rounding
+/// level of `Q` itself.
+fn refine<const N: usize>(
+    s: &mut Complex<f64>,
+    m: &SMatrix<f64, N, N>,
+    c: &SMatrix<f64, N, N>,
+    k: &SMatrix<f64, N, N>,
+) -> Result<
+    (
+        nalgebra::DVector<Complex<f64>>,
+        nalgebra::DVector<Complex<f64>>,
+    ),
+    SensitivityError,
+> {
+    let one = Complex::new(1.0, 0.0);
+    let vectors = |s: Complex<f64>| {
+        let q = complex(m, s * s) + complex(c, s) + complex(k, one);
+        let svd = q.clone().svd(true, true);
+        let imin = svd.singular_values.imin();
+        match (svd.u, svd.v_t) {
+            (Some(u), Some(vt)) => {
+                // Q = U S V^H: x = V e_min (right null vector); y^T = conj(u_min)^T (left).
+                let x = vt.row(imin).adjoint();
+                let y = u.column(imin).map(|z| z.conj());
+                Ok((q, x, y))
+            }
+            _ => Err(SensitivityError::Analysis(
+                crate::analysis::AnalysisError::Eigen(
+                    "the SVD of the dynamic stiffness returned no vectors".into(),
+                ),
+            )),
+        }
+    };
+    for _ in 0..2 {
+        let (q, x, y) = vectors(*s)?;
+        let dq = complex(m, *s * 2.0) + complex(c, one);
+        let step = (y.transpose() * &q * &x)[(0, 0)] / (y.transpose() * dq * &x)[(0, 0)];
+        if step.re.is_finite() && step.im.is_finite() {
+            *s -= step;
+        }
+    }
+    let (_, x, y) = vectors(*s)?;
+    Ok((x, y))
 }
 
 /// The eigenvalues of `N` underdamped modes, or the first overdamped one as an error.
