@@ -23,6 +23,9 @@
 //! Each check can fail: `a_wrong_derivative_is_caught` corrupts one exact derivative by 1e-5
 //! of its size and asserts that the same comparison rejects it.
 
+// Index loops over parameters and modes of several parallel matrices read clearer than zips.
+#![allow(clippy::needless_range_loop)]
+
 use derivation::equality::SplitMix;
 use model::analysis::modal::{damped_modes, undamped_modes, Damping};
 use model::analysis::sensitivity::{

@@ -19,7 +19,7 @@
 //! derivative [`super::frequencies`] gives. Every mode must be underdamped (a complex pair);
 //! repeated eigenvalues are refused as in [`super::frequencies`].
 
-use nalgebra::{Complex, DMatrix, SMatrix};
+use nalgebra::{Complex, DMatrix, DVector, SMatrix};
 
 use super::error::SensitivityError;
 use super::frequencies::{check_distinct, frequency_sensitivity};
@@ -122,6 +122,9 @@ pub fn damped_sensitivity<const N: usize, const C: usize, const P: usize>(
     })
 }
 
+/// The right and left null vectors `(x, y)` of `Q(s)`.
+type NullVectors = (DVector<Complex<f64>>, DVector<Complex<f64>>);
+
 /// Newton steps refining an eigenvalue of `Q(s) = s^2 M + s C + K` in place, returning its
 /// right and left null vectors `x`, `y` (unit length, from the SVD of `Q(s)` at its smallest
 /// singular value). The eigenvalues of the first-order state matrix carry absolute errors of
@@ -134,13 +137,7 @@ fn refine<const N: usize>(
     m: &SMatrix<f64, N, N>,
     c: &SMatrix<f64, N, N>,
     k: &SMatrix<f64, N, N>,
-) -> Result<
-    (
-        nalgebra::DVector<Complex<f64>>,
-        nalgebra::DVector<Complex<f64>>,
-    ),
-    SensitivityError,
-> {
+) -> Result<NullVectors, SensitivityError> {
     let one = Complex::new(1.0, 0.0);
     let vectors = |s: Complex<f64>| {
         let q = complex(m, s * s) + complex(c, s) + complex(k, one);

@@ -36,8 +36,8 @@ mod tests {
     /// `f = sqrt(k / m) / 2 pi` has elasticity 1/2 in `k` and -1/2 in `m` whatever the values.
     #[test]
     fn a_square_root_has_elasticity_one_half() {
-        let (k, m) = (700.0, 3.0);
-        let f = (k / m as f64).sqrt() / (2.0 * std::f64::consts::PI);
+        let (k, m): (f64, f64) = (700.0, 3.0);
+        let f = (k / m).sqrt() / (2.0 * std::f64::consts::PI);
         let df = SMatrix::<f64, 1, 2>::new(f / (2.0 * k), -f / (2.0 * m));
         let e = elasticities(&SVector::<f64, 1>::new(f), &df, &[k, m]).unwrap();
         assert!((e[(0, 0)] - 0.5).abs() < 1e-15);
