@@ -58,6 +58,7 @@ lagrangian! {
         potential = k1 / 2 * (a - a_rest)^2 + k2 / 2 * (b - a - b_rest)^2
             + m1 * g * p1.z + m2 * g * p2.z;
         dissipation = c1 / 2 * dt(a)^2 + c2 / 2 * (dt(b) - dt(a))^2;
+        generate { sensitivities }
         outputs { tip = p2 }
     }
 }

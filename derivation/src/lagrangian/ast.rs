@@ -11,6 +11,7 @@
 //!             | ("kinetic" | "potential" | "dissipation") "=" expr ";"
 //!             | "forces"  "{" (Ident ":" expr),* "}"
 //!             | "outputs" "{" (attr* Ident "=" expr),* "}"
+//!             | "generate" "{" Ident,* "}"     (optional generated items: `sensitivities`)
 //! decl       := attr* Ident ("[" unit-tokens "]")? ((">" | ">=") "0")? ("=" default)?
 //!               ("tex" LitStr)?
 //! default    := expr (a constant: numbers and functions of numbers; parameters only)
@@ -30,6 +31,7 @@ mod kw {
     syn::custom_keyword!(forces);
     syn::custom_keyword!(outputs);
     syn::custom_keyword!(tex);
+    syn::custom_keyword!(generate);
 }
 
 /// A sign constraint on a parameter.
@@ -119,6 +121,9 @@ pub enum Item {
     Forces(Span, Vec<(Ident, Expr)>),
     /// `outputs { ... }`
     Outputs(Span, Vec<Output>),
+    /// `generate { sensitivities }`: optional generated items, checked by name in
+    /// [`super::check`].
+    Generate(Span, Vec<Ident>),
 }
 
 /// A whole model definition.
@@ -303,6 +308,12 @@ impl Parse for Item {
                 });
             }
             Ok(Item::Outputs(k.span, list))
+        } else if look.peek(kw::generate) {
+            let k: kw::generate = input.parse()?;
+            let content;
+            braced!(content in input);
+            let list = content.parse_terminated(Ident::parse, Token![,])?;
+            Ok(Item::Generate(k.span, list.into_iter().collect()))
         } else {
             Err(look.error())
         }

@@ -138,6 +138,7 @@ struct Sections<'a> {
     energies: BTreeMap<&'static str, (Span, &'a Expr)>,
     forces: Option<(Span, &'a Vec<(Ident, Expr)>)>,
     outputs: Option<(Span, &'a Vec<Output>)>,
+    generate: Option<(Span, &'a Vec<Ident>)>,
     lets: Vec<(&'a Ident, &'a Expr)>,
 }
 
@@ -166,6 +167,7 @@ fn sections<'a>(def: &'a LagrangianDef, cx: &mut Ctxt) -> Sections<'a> {
         energies: BTreeMap::new(),
         forces: None,
         outputs: None,
+        generate: None,
         lets: Vec::new(),
     };
     let once = |slot: &mut Option<(Span, &'a Vec<Decl>)>,
@@ -203,6 +205,26 @@ fn sections<'a>(def: &'a LagrangianDef, cx: &mut Ctxt) -> Sections<'a> {
                     cx.error(*sp, "`outputs` appears twice");
                 }
             }
+            Item::Generate(sp, v) => {
+                if s.generate.replace((*sp, v)).is_some() {
+                    cx.error(*sp, "`generate` appears twice");
+                }
+                for name in v {
+                    if !OPTIONAL_ITEMS.contains(&name.to_string().as_str()) {
+                        cx.error(
+                            name.span(),
+                            format!(
+                                "unknown generated item `{name}`: `generate {{ ... }}` accepts {}",
+                                OPTIONAL_ITEMS
+                                    .iter()
+                                    .map(|n| format!("`{n}`"))
+                                    .collect::<Vec<_>>()
+                                    .join(", ")
+                            ),
+                        );
+                    }
+                }
+            }
         }
     }
     s
@@ -230,6 +252,18 @@ fn required_sections(def: &LagrangianDef, sec: &Sections, cx: &mut Ctxt) {
 }
 
 const RESERVED: &[&str] = &["t"];
+
+/// The optional generated items of `generate { ... }`: `sensitivities` emits
+/// `linearize_with_sensitivities` and the `LinearSensitivity` implementation.
+pub const OPTIONAL_ITEMS: &[&str] = &["sensitivities"];
+
+/// Whether `generate { ... }` asks for `item` (a checked name of [`OPTIONAL_ITEMS`]).
+pub fn generates(def: &LagrangianDef, item: &str) -> bool {
+    def.items.iter().any(|i| match i {
+        Item::Generate(_, v) => v.iter().any(|n| n == item),
+        _ => false,
+    })
+}
 
 /// Every declared name with what it is (`coordinate`, `parameter`, ...).
 type Names = BTreeMap<String, (&'static str, Span)>;

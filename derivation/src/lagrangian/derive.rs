@@ -67,8 +67,8 @@ pub struct Programs {
     /// per channel `p_base`, `a_base`: `linearize_outputs`.
     pub output_linear: Compiled,
     /// The linearization and its non-zero derivatives in the parameters, in one program:
-    /// `linearize_with_sensitivities`.
-    pub sensitivity: Sensitivity,
+    /// `linearize_with_sensitivities`; only with `generate { sensitivities }`.
+    pub sensitivity: Option<Sensitivity>,
 }
 
 /// One of the five parts of the linearization `M0, C0, K0, B0, r0`.
@@ -173,7 +173,7 @@ pub fn derive(checked: Checked) -> Result<Built, syn::Error> {
         &outputs,
         &d.coordinate_symbols,
         &d.channel_symbols,
-        &d.parameter_symbols,
+        check::generates(&d.def, "sensitivities").then_some(&d.parameter_symbols[..]),
     );
     Ok(Built {
         pool,
@@ -253,7 +253,7 @@ fn programs(
     outputs: &[OutputChannel],
     coordinates: &[SymbolId],
     channels: &[SymbolId],
-    parameters: &[SymbolId],
+    sensitivity_parameters: Option<&[SymbolId]>,
 ) -> Programs {
     let eq = &derived.equations;
     let n = coordinates.len();
@@ -290,7 +290,7 @@ fn programs(
     let outputs_prog = compile(pool, &value_outs);
     let output_linear = output_linearization(pool, derived, outputs, coordinates, channels);
     let output_linear = compile(pool, &output_linear);
-    let sensitivity = sensitivity(pool, derived, parameters);
+    let sensitivity = sensitivity_parameters.map(|ps| sensitivity(pool, derived, ps));
     Programs {
         mass,
         mass_and_rest,

@@ -83,6 +83,8 @@ lagrangian! {
         potential = beta_theta_n / 2 * theta_n^2 + beta_theta_h / 2 * (theta_h - theta_n)^2
             + beta_phi_n / 2 * phi_n^2 + beta_phi_h / 2 * (phi_h - phi_n)^2
             + m_n * g * r_n.z + m_h * g * r_h.z;
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG (its derivatives give the head's
             /// absolute velocity and acceleration).

@@ -108,6 +108,8 @@ lagrangian! {
             + beta_theta_h / 2 * (theta_h - theta_n)^2 + beta_phi_h / 2 * (phi_h - phi_n)^2
             + beta_psi_h / 2 * (psi_h - psi_n)^2
             + m_n * g * r_n.z + m_h * g * r_h.z;
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG.
             head = r_h,
@@ -197,6 +199,8 @@ lagrangian! {
         potential = beta_theta_n / 2 * theta_n^2 + beta_phi_n / 2 * phi_n^2
             + beta_theta_h / 2 * (theta_h - theta_n)^2 + beta_phi_h / 2 * (phi_h - phi_n)^2
             + m_n * g * r_n.z + m_h * g * r_h.z;
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG.
             head = r_h,

@@ -36,6 +36,8 @@ lagrangian! {
         let r_h = [x + len_h * sin(theta_h), 0, z + len_h * cos(theta_h)];
         kinetic = m_h / 2 * dot(dt(r_h), dt(r_h)) + i_yy_p / 2 * dt(theta_h)^2;
         potential = beta_theta_h / 2 * theta_h^2 + m_h * g * r_h.z;
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG.
             head = r_h,

@@ -170,8 +170,8 @@ pub struct Codes {
     pub outputs: Code,
     /// `linearize_outputs`.
     pub output_linear: Code,
-    /// `linearize_with_sensitivities`.
-    pub sensitivity: Code,
+    /// `linearize_with_sensitivities` (with `generate { sensitivities }`).
+    pub sensitivity: Option<Code>,
 }
 
 impl Codes {
@@ -186,7 +186,10 @@ impl Codes {
             linear: code(pool, &inputs, &p.linear),
             outputs: code(pool, &inputs, &p.outputs),
             output_linear: code(pool, &inputs, &p.output_linear),
-            sensitivity: code(pool, &inputs, &p.sensitivity.compiled),
+            sensitivity: p
+                .sensitivity
+                .as_ref()
+                .map(|s| code(pool, &inputs, &s.compiled)),
         }
     }
 }
@@ -204,8 +207,13 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let constants = model_type::constants(b, &codes);
     let model_impl = model_impl::item(&cx, b, &text);
     let np = b.declarations.parameters.len();
-    let sensitivity = sensitivity::items(&cx, &codes, &b.programs.sensitivity.slots, np);
-    let sensitivity_impl = sensitivity::trait_impl(&cx, np);
+    let (sensitivity, sensitivity_impl) = match (&codes.sensitivity, &b.programs.sensitivity) {
+        (Some(code), Some(s)) => (
+            sensitivity::items(&cx, code, &s.slots, np),
+            sensitivity::trait_impl(&cx, np),
+        ),
+        _ => (TokenStream::new(), TokenStream::new()),
+    };
     let name = &cx.name;
     // The generated arithmetic is parenthesized by construction and index-heavy; these lints
     // are about hand-written style, not about its correctness.

@@ -70,7 +70,11 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
         ("linearize", codes.linear.ops),
         ("outputs", codes.outputs.ops),
         ("linearize_outputs", codes.output_linear.ops),
-        ("linearize_with_sensitivities", codes.sensitivity.ops),
+        // 0 when `generate { sensitivities }` is absent, as `outputs` is 0 without outputs.
+        (
+            "linearize_with_sensitivities",
+            codes.sensitivity.as_ref().map_or(0, |c| c.ops),
+        ),
     ]
     .iter()
     .map(|(f, o)| {

@@ -1,4 +1,4 @@
-//! `linearize_with_sensitivities`: the linearization `M0, C0, K0, B0, r0` about an operating
+//! `linearize_with_sensitivities` (emitted with `generate { sensitivities }`): the linearization `M0, C0, K0, B0, r0` about an operating
 //! point together with its exact derivatives in every declared parameter, from one
 //! straight-line program (see [`super::super::derive::Sensitivity`]).
 
@@ -6,7 +6,7 @@ use proc_macro2::TokenStream;
 use quote::{format_ident, quote};
 
 use super::super::derive::{Part, Slot};
-use super::{Codes, Context};
+use super::{Code, Context};
 
 /// The assignments of the linearization's entries to `m0, c0, k0, b0, r0` (the first outputs
 /// of the program, in [`super::super::derive::Programs::linear`]'s order).
@@ -47,7 +47,7 @@ fn slot_assignment(slot: &Slot, e: &TokenStream) -> TokenStream {
 }
 
 /// The inherent `linearize_with_sensitivities` function and the `PARAMETER_COUNT` constant.
-pub fn items(cx: &Context, codes: &Codes, slots: &[Slot], parameters: usize) -> TokenStream {
+pub fn items(cx: &Context, code: &Code, slots: &[Slot], parameters: usize) -> TokenStream {
     let Context {
         parameters: pname,
         n,
@@ -55,7 +55,6 @@ pub fn items(cx: &Context, codes: &Codes, slots: &[Slot], parameters: usize) -> 
         vector: vecn,
         ..
     } = cx;
-    let code = &codes.sensitivity;
     let stmts = &code.statements;
     let entries = cx.n * (3 * cx.n + cx.c + 1);
     let lin_assign =
