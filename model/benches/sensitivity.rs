@@ -9,7 +9,7 @@ use criterion::{criterion_group, criterion_main, Criterion};
 use model::analysis::modal::undamped_modes;
 use model::analysis::sensitivity::natural_frequency_sensitivities;
 use model::models::{HeadNeck4, HeadNeck4Parameters};
-use model::{Model, ParameterSet};
+use model::ParameterSet;
 use nalgebra::{SMatrix, Vector4};
 use std::hint::black_box;
 use std::time::Duration;

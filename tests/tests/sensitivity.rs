@@ -2,7 +2,8 @@
 //! finite differences at seeded random parameter points: the derivatives of the linearization
 //! (every catalog model that has a parameter point here: HeadNeck4, HeadNeck6 and a
 //! preloaded, damped double pendulum declared below), the natural frequencies, the damped
-//! modes' frequencies and ratios, the frequency response and the static equilibrium.
+//! modes' frequencies and ratios, the frequency response, the transmissibility and the static
+//! equilibrium.
 //!
 //! Step and tolerance. Parameter `k` is stepped by `h = r * s_k` with `s_k = max(|p_k|,
 //! floor_k)` (the floor keeps the step meaningful for a product of inertia near zero). A
@@ -30,7 +31,7 @@ use derivation::equality::SplitMix;
 use model::analysis::modal::{damped_modes, undamped_modes, Damping};
 use model::analysis::sensitivity::{
     damped_sensitivity, elasticities, equilibrium_sensitivity, natural_frequency_sensitivities,
-    parameter_values, response_sensitivity, SensitivityError,
+    parameter_values, response_sensitivity, transmissibility_sensitivity, SensitivityError,
 };
 use model::analysis::statics::static_equilibrium;
 use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, HeadNeck6};
@@ -376,6 +377,20 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
             .h
     };
     let hmax = s.h.iter().fold(0.0f64, |m, z| m.max(z.norm()));
+    let (out, d_out) = M::linearize_outputs_with_sensitivities(p, q0);
+    assert_eq!(
+        out,
+        M::linearize_outputs(p, q0),
+        "the same output linearization"
+    );
+    let (t, d_t) = transmissibility_sensitivity(&s, &out, &d_out);
+    let t_of = |p: &M::Parameters| {
+        let (l, d) = M::linearize_with_sensitivities(p, q0);
+        let r = response_sensitivity(&l, &d, damping, frequency_hz).unwrap();
+        let (o, d_o) = M::linearize_outputs_with_sensitivities(p, q0);
+        transmissibility_sensitivity(&r, &o, &d_o).0
+    };
+    let tmax = t.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     for k in 0..P {
         let sk = scale(p.value(k).unwrap(), 1e-3);
         let step = 1e-5 * sk;
@@ -387,6 +402,16 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         assert!(
             err <= 1e-6 * (hmax / sk + dmax),
             "{}: dH/d{} at {frequency_hz} Hz: error {err:e}, |dH| {dmax:e}",
+            M::NAME,
+            M::Parameters::NAMES[k]
+        );
+        let fd =
+            (t_of(&moved(p, k, step)) - t_of(&moved(p, k, -step))) / Complex::new(2.0 * step, 0.0);
+        let dmax = d_t[k].iter().fold(0.0f64, |m, z| m.max(z.norm()));
+        let err = (d_t[k] - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
+        assert!(
+            err <= 1e-6 * (tmax / sk + dmax),
+            "{}: dT/d{} at {frequency_hz} Hz: error {err:e}, |dT| {dmax:e}",
             M::NAME,
             M::Parameters::NAMES[k]
         );

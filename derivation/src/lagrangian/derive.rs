@@ -69,6 +69,20 @@ pub struct Programs {
     /// The linearization and its non-zero derivatives in the parameters, in one program:
     /// `linearize_with_sensitivities`; only with `generate { sensitivities }`.
     pub sensitivity: Option<Sensitivity>,
+    /// The output linearization and its non-zero derivatives in the parameters:
+    /// `linearize_outputs_with_sensitivities`; only with `generate { sensitivities }`.
+    pub output_sensitivity: Option<OutputSensitivity>,
+}
+
+/// The program of `linearize_outputs_with_sensitivities`: the outputs of
+/// [`Programs::output_linear`] in the same order, then one output per slot `(parameter,
+/// index of the entry in that order)`, derivatives that simplify to zero left out.
+#[derive(Debug, Clone)]
+pub struct OutputSensitivity {
+    /// The program.
+    pub compiled: Compiled,
+    /// `(parameter, entry index)` of each derivative output.
+    pub slots: Vec<(usize, usize)>,
 }
 
 /// One of the five parts of the linearization `M0, C0, K0, B0, r0`.
@@ -288,9 +302,11 @@ fn programs(
         }
     }
     let outputs_prog = compile(pool, &value_outs);
-    let output_linear = output_linearization(pool, derived, outputs, coordinates, channels);
-    let output_linear = compile(pool, &output_linear);
+    let output_entries = output_linearization(pool, derived, outputs, coordinates, channels);
+    let output_linear = compile(pool, &output_entries);
     let sensitivity = sensitivity_parameters.map(|ps| sensitivity(pool, derived, ps));
+    let output_sensitivity =
+        sensitivity_parameters.map(|ps| output_sensitivity(pool, &output_entries, ps));
     Programs {
         mass,
         mass_and_rest,
@@ -299,6 +315,33 @@ fn programs(
         outputs: outputs_prog,
         output_linear,
         sensitivity,
+        output_sensitivity,
+    }
+}
+
+/// The output linearization's entries (in [`Programs::output_linear`]'s order) and their
+/// non-zero derivatives in every parameter, compiled jointly.
+fn output_sensitivity(
+    pool: &mut Pool,
+    entries: &[(String, Id)],
+    parameters: &[SymbolId],
+) -> OutputSensitivity {
+    let mut outs = entries.to_vec();
+    let mut slots = Vec::new();
+    let zero = pool.zero();
+    for (k, &p) in parameters.iter().enumerate() {
+        for (index, (name, e)) in entries.iter().enumerate() {
+            let d = pool.diff(*e, p);
+            let d = pool.simplify(d);
+            if d != zero {
+                outs.push((format!("d{k}_{name}"), d));
+                slots.push((k, index));
+            }
+        }
+    }
+    OutputSensitivity {
+        compiled: compile(pool, &outs),
+        slots,
     }
 }
 

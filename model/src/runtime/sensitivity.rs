@@ -3,7 +3,7 @@
 
 use nalgebra::SVector;
 
-use super::{Linearization, Model};
+use super::{Linearization, Model, OutputLinearization};
 
 /// Exact derivatives of the linearization in the model's `P` declared parameters.
 ///
@@ -30,4 +30,15 @@ pub trait LinearSensitivity<const N: usize, const C: usize, const K: usize, cons
         p: &Self::Parameters,
         q0: &SVector<f64, N>,
     ) -> (Linearization<N, C>, [Linearization<N, C>; P]);
+
+    /// The output linearization about `q0` (equal to [`Model::linearize_outputs`]) and its
+    /// partial derivatives in every parameter at fixed `q0`: `d[k].a_q = dA_q/dp_k`, and so on
+    /// for every field of [`OutputLinearization`].
+    fn linearize_outputs_with_sensitivities(
+        p: &Self::Parameters,
+        q0: &SVector<f64, N>,
+    ) -> (
+        OutputLinearization<N, C, K>,
+        [OutputLinearization<N, C, K>; P],
+    );
 }

@@ -109,3 +109,19 @@ pub struct OutputLinearization<const N: usize, const C: usize, const K: usize> {
     /// d acceleration / d base acceleration.
     pub a_base: SMatrix<f64, K, C>,
 }
+
+impl<const N: usize, const C: usize, const K: usize> OutputLinearization<N, C, K> {
+    /// Every entry zero (the starting value of generated code that fills in only the
+    /// non-zero entries).
+    pub fn zeros() -> Self {
+        OutputLinearization {
+            value0: SVector::zeros(),
+            p_q: SMatrix::zeros(),
+            p_base: SMatrix::zeros(),
+            a_qdd: SMatrix::zeros(),
+            a_qd: SMatrix::zeros(),
+            a_q: SMatrix::zeros(),
+            a_base: SMatrix::zeros(),
+        }
+    }
+}

@@ -172,6 +172,8 @@ pub struct Codes {
     pub output_linear: Code,
     /// `linearize_with_sensitivities` (with `generate { sensitivities }`).
     pub sensitivity: Option<Code>,
+    /// `linearize_outputs_with_sensitivities` (with `generate { sensitivities }`).
+    pub output_sensitivity: Option<Code>,
 }
 
 impl Codes {
@@ -188,6 +190,10 @@ impl Codes {
             output_linear: code(pool, &inputs, &p.output_linear),
             sensitivity: p
                 .sensitivity
+                .as_ref()
+                .map(|s| code(pool, &inputs, &s.compiled)),
+            output_sensitivity: p
+                .output_sensitivity
                 .as_ref()
                 .map(|s| code(pool, &inputs, &s.compiled)),
         }
@@ -207,11 +213,18 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let constants = model_type::constants(b, &codes);
     let model_impl = model_impl::item(&cx, b, &text);
     let np = b.declarations.parameters.len();
-    let (sensitivity, sensitivity_impl) = match (&codes.sensitivity, &b.programs.sensitivity) {
-        (Some(code), Some(s)) => (
-            sensitivity::items(&cx, code, &s.slots, np),
-            sensitivity::trait_impl(&cx, np),
-        ),
+    let p = &b.programs;
+    let (sensitivity, sensitivity_impl) = match (
+        &codes.sensitivity,
+        &p.sensitivity,
+        &codes.output_sensitivity,
+        &p.output_sensitivity,
+    ) {
+        (Some(code), Some(s), Some(out_code), Some(out)) => {
+            let items = sensitivity::items(&cx, code, &s.slots, np);
+            let outputs = sensitivity::output_items(&cx, out_code, &out.slots, np);
+            (quote!(#items #outputs), sensitivity::trait_impl(&cx, np))
+        }
         _ => (TokenStream::new(), TokenStream::new()),
     };
     let name = &cx.name;

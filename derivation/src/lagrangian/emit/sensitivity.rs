@@ -93,6 +93,76 @@ pub fn items(cx: &Context, code: &Code, slots: &[Slot], parameters: usize) -> To
     }
 }
 
+/// The places of the output linearization's entries, in the order of
+/// [`super::super::derive::Programs::output_linear`] (see `emit::outputs`).
+fn output_places(cx: &Context) -> Vec<TokenStream> {
+    let mut places = Vec::new();
+    for idx in 0..cx.k {
+        places.push(quote!(value0[#idx]));
+        for j in 0..cx.n {
+            places.push(quote!(p_q[(#idx, #j)]));
+            places.push(quote!(a_qdd[(#idx, #j)]));
+            places.push(quote!(a_qd[(#idx, #j)]));
+            places.push(quote!(a_q[(#idx, #j)]));
+        }
+        for j in 0..cx.c {
+            places.push(quote!(p_base[(#idx, #j)]));
+            places.push(quote!(a_base[(#idx, #j)]));
+        }
+    }
+    places
+}
+
+/// The inherent `linearize_outputs_with_sensitivities` function.
+pub fn output_items(
+    cx: &Context,
+    code: &Code,
+    slots: &[(usize, usize)],
+    parameters: usize,
+) -> TokenStream {
+    let Context {
+        parameters: pname,
+        n,
+        c,
+        k,
+        vector: vecn,
+        ..
+    } = cx;
+    let places = output_places(cx);
+    let stmts = &code.statements;
+    let mut assign = TokenStream::new();
+    for (place, e) in places.iter().zip(&code.outputs) {
+        assign.extend(quote!(out.#place = #e;));
+    }
+    for (&(param, index), e) in slots.iter().zip(code.outputs.iter().skip(places.len())) {
+        let place = &places[index];
+        assign.extend(quote!(d[#param].#place = #e;));
+    }
+    let doc = format!(
+        " The output linearization about `q0` (as [`Self::linearize_outputs`]) and its exact \
+         derivatives in each of the {parameters} parameters, in declaration order, at fixed \
+         `q0` ({} operations, {} non-zero derivative entries).",
+        code.ops,
+        slots.len()
+    );
+    quote! {
+        #[doc = #doc]
+        pub fn linearize_outputs_with_sensitivities(p: &#pname, q0: &#vecn)
+            -> (
+                ::model::OutputLinearization<#n, #c, #k>,
+                [::model::OutputLinearization<#n, #c, #k>; #parameters],
+            )
+        {
+            let _ = (p, q0);
+            #stmts
+            let mut out = ::model::OutputLinearization::<#n, #c, #k>::zeros();
+            let mut d = [::model::OutputLinearization::<#n, #c, #k>::zeros(); #parameters];
+            #assign
+            (out, d)
+        }
+    }
+}
+
 /// `impl ::model::runtime::LinearSensitivity<n, c, k, p> for <Name>`.
 pub fn trait_impl(cx: &Context, parameters: usize) -> TokenStream {
     let Context {
@@ -111,6 +181,14 @@ pub fn trait_impl(cx: &Context, parameters: usize) -> TokenStream {
                 -> (::model::Linearization<#n, #c>, [::model::Linearization<#n, #c>; #parameters])
             {
                 Self::linearize_with_sensitivities(p, q0)
+            }
+            fn linearize_outputs_with_sensitivities(p: &#pname, q0: &#vecn)
+                -> (
+                    ::model::OutputLinearization<#n, #c, #k>,
+                    [::model::OutputLinearization<#n, #c, #k>; #parameters],
+                )
+            {
+                Self::linearize_outputs_with_sensitivities(p, q0)
             }
         }
     }

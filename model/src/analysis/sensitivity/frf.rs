@@ -7,7 +7,11 @@
 //! dH/dp = -A^-1 (dA/dp H + dB0/dp),    dA/dp = dK0/dp - w^2 dM0/dp + j w dC/dp
 //! ```
 //!
-//! one factorization of `A` for all parameters. `C` is the model's `C0` or Rayleigh's
+//! one factorization of `A` for all parameters. The transmissibility to the outputs'
+//! absolute accelerations, `T = G H + A_base` with `G = A_q - w^2 A_qdd + j w A_qd`
+//! ([`crate::analysis::frf::FrequencyResponse::transmissibility`]), has
+//! `dT/dp = dG/dp H + G dH/dp + dA_base/dp`, the output linearization's derivatives coming from
+//! [`crate::runtime::LinearSensitivity::linearize_outputs_with_sensitivities`]. `C` is the model's `C0` or Rayleigh's
 //! `alpha M0 + beta K0` (`alpha`, `beta` fixed); the modal damping matrix
 //! `M0 Phi diag(2 zeta omega) Phi^T M0` would need the derivatives of the mode shapes, so
 //! [`Damping::Modal`] is refused with [`SensitivityError::Analysis`].
@@ -17,7 +21,7 @@ use nalgebra::{Complex, DMatrix, SMatrix};
 use super::error::SensitivityError;
 use crate::analysis::modal::Damping;
 use crate::analysis::AnalysisError;
-use crate::runtime::Linearization;
+use crate::runtime::{Linearization, OutputLinearization};
 
 /// `H(jw)` at one frequency and its derivative in each of `P` parameters.
 #[derive(Debug, Clone, PartialEq)]
@@ -101,4 +105,35 @@ pub fn response_sensitivity<const N: usize, const C: usize, const P: usize>(
         h,
         d_h,
     })
+}
+
+/// The transmissibility `T(jw)` to the outputs' absolute accelerations and its derivative in
+/// each parameter, from a [`ResponseSensitivity`] and the output linearization with its
+/// derivatives (see the module documentation).
+pub fn transmissibility_sensitivity<
+    const N: usize,
+    const C: usize,
+    const K: usize,
+    const P: usize,
+>(
+    response: &ResponseSensitivity<N, C, P>,
+    out: &OutputLinearization<N, C, K>,
+    d_out: &[OutputLinearization<N, C, K>; P],
+) -> (
+    SMatrix<Complex<f64>, K, C>,
+    [SMatrix<Complex<f64>, K, C>; P],
+) {
+    let w = 2.0 * std::f64::consts::PI * response.frequency_hz;
+    let g = |o: &OutputLinearization<N, C, K>| {
+        SMatrix::<Complex<f64>, K, N>::from_fn(|i, j| {
+            Complex::new(o.a_q[(i, j)] - w * w * o.a_qdd[(i, j)], w * o.a_qd[(i, j)])
+        })
+    };
+    let direct = |o: &OutputLinearization<N, C, K>| o.a_base.map(|v| Complex::new(v, 0.0));
+    let g0 = g(out);
+    let t = g0 * response.h + direct(out);
+    let d_t = std::array::from_fn(|k| {
+        g(&d_out[k]) * response.h + g0 * response.d_h[k] + direct(&d_out[k])
+    });
+    (t, d_t)
 }
