@@ -14,15 +14,18 @@ use nalgebra::{SMatrix, Vector4};
 use std::hint::black_box;
 use std::time::Duration;
 
+/// HeadNeck4's parameter count (16).
+const P4: usize = HeadNeck4::PARAMETER_COUNT;
+
 /// Central differences of the 4 frequencies in the 16 parameters, relative step `r`
 /// (scale `max(|p_k|, 1e-3)`).
-fn finite_differences(p: &HeadNeck4Parameters, q0: &Vector4<f64>, r: f64) -> SMatrix<f64, 4, 16> {
+fn finite_differences(p: &HeadNeck4Parameters, q0: &Vector4<f64>, r: f64) -> SMatrix<f64, 4, P4> {
     let freqs = |p: &HeadNeck4Parameters| {
         let l = HeadNeck4::linearize(p, q0);
         undamped_modes(&l.m0, &l.k0).expect("stable").frequencies_hz
     };
-    let mut out = SMatrix::<f64, 4, 16>::zeros();
-    for k in 0..16 {
+    let mut out = SMatrix::<f64, 4, P4>::zeros();
+    for k in 0..P4 {
         let v = p.value(k).expect("in range");
         let h = r * v.abs().max(1e-3);
         let (mut plus, mut minus) = (*p, *p);
@@ -41,13 +44,13 @@ fn finite_differences(p: &HeadNeck4Parameters, q0: &Vector4<f64>, r: f64) -> SMa
 
 /// The largest `|a - b| / (f_i / s_k)` over modes and parameters.
 fn worst(
-    a: &SMatrix<f64, 4, 16>,
-    b: &SMatrix<f64, 4, 16>,
+    a: &SMatrix<f64, 4, P4>,
+    b: &SMatrix<f64, 4, P4>,
     f: &[f64],
     p: &HeadNeck4Parameters,
 ) -> f64 {
     let mut w = 0.0f64;
-    for k in 0..16 {
+    for k in 0..P4 {
         let s = p.value(k).expect("in range").abs().max(1e-3);
         for i in 0..4 {
             w = w.max((a[(i, k)] - b[(i, k)]).abs() / (f[i] / s));
@@ -60,7 +63,7 @@ fn head_neck4_frequency_sensitivities(c: &mut Criterion) {
     let p = HeadNeck4Parameters::representative();
     // A flexed posture (not upright, where the spherical angles' phi terms vanish).
     let q0 = Vector4::new(0.1, 0.05, 0.15, 0.05);
-    let exact = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, 16>(&p, &q0)
+    let exact = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0)
         .expect("distinct, oscillatory modes");
     let f: Vec<f64> = exact.frequencies_hz.iter().copied().collect();
     let fd4 = finite_differences(&p, &q0, 1e-4);
@@ -76,7 +79,7 @@ fn head_neck4_frequency_sensitivities(c: &mut Criterion) {
     g.measurement_time(Duration::from_secs(5));
     g.bench_function("generated_exact", |b| {
         b.iter(|| {
-            natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, 16>(black_box(&p), black_box(&q0))
+            natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(black_box(&p), black_box(&q0))
                 .expect("distinct, oscillatory modes")
                 .d_frequencies_hz
         })

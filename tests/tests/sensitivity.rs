@@ -41,6 +41,12 @@ use nalgebra::{Complex, SVector};
 use thesis::case::{properties, Assumptions};
 use thesis::data::HelmetCase;
 
+/// HeadNeck4's parameter count (16), from the model: a parameter added to it (the README's
+/// review-loop edit adds a damper) changes it here too.
+const P4: usize = HeadNeck4::PARAMETER_COUNT;
+/// HeadNeck6's parameter count (24).
+const P6: usize = HeadNeck6::PARAMETER_COUNT;
+
 lagrangian! {
     /// A double pendulum hanging from a moving base, with torsion springs preloaded to rest
     /// angles and joint dampers: its static equilibrium and its damping depend on the
@@ -202,7 +208,7 @@ fn generated_linearization_derivatives_are_central_differences() {
     let mut rng = SplitMix(13);
     for _ in 0..10 {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
-        let (v, at) = linearization_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0, &no_corruption);
+        let (v, at) = linearization_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0, &no_corruption);
         assert!(v <= 1.0, "{at} ({v:.2} x tolerance)");
         let p = preloaded2_params(&mut rng);
         let q0 = SVector::<f64, 2>::new(rng.uniform(-0.5, 0.5), rng.uniform(-0.5, 0.5));
@@ -211,7 +217,7 @@ fn generated_linearization_derivatives_are_central_differences() {
     }
     for _ in 0..3 {
         let (p, q0) = head_neck6_point(&mut rng);
-        let (v, at) = linearization_violation::<HeadNeck6, 6, 3, 6, 24>(&p, &q0, &no_corruption);
+        let (v, at) = linearization_violation::<HeadNeck6, 6, 3, 6, P6>(&p, &q0, &no_corruption);
         assert!(v <= 1.0, "{at} ({v:.2} x tolerance)");
     }
 }
@@ -226,11 +232,11 @@ fn a_wrong_derivative_is_caught() {
         .iter()
         .position(|n| *n == "beta_theta_h")
         .unwrap();
-    let corrupt = |d: &mut [Linearization<4, 3>; 16]| {
+    let corrupt = |d: &mut [Linearization<4, 3>; P4]| {
         let (i, j) = d[k].k0.iamax_full();
         d[k].k0[(i, j)] *= 1.0 + 1e-5;
     };
-    let (v, _) = linearization_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0, &corrupt);
+    let (v, _) = linearization_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0, &corrupt);
     assert!(v > 1.0, "a 1e-5 error passed ({v:.2} x tolerance)");
 }
 
@@ -279,13 +285,13 @@ fn natural_frequency_sensitivities_are_central_differences() {
     let mut rng = SplitMix(15);
     for _ in 0..10 {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
-        frequency_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0);
+        frequency_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0);
         let p = preloaded2_params(&mut rng);
         let q0 = SVector::<f64, 2>::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
         frequency_violation::<Preloaded2, 2, 2, 3, 11>(&p, &q0);
     }
     let (p, q0) = head_neck6_point(&mut rng);
-    frequency_violation::<HeadNeck6, 6, 3, 6, 24>(&p, &q0);
+    frequency_violation::<HeadNeck6, 6, 3, 6, P6>(&p, &q0);
 }
 
 /// Damped natural frequencies and ratios with `damping`, against central differences of
@@ -350,8 +356,8 @@ fn damped_mode_sensitivities_are_central_differences() {
     };
     for _ in 0..5 {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
-        damped_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0, rayleigh);
-        damped_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0, Damping::Modal { ratio: 0.19 });
+        damped_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0, rayleigh);
+        damped_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0, Damping::Modal { ratio: 0.19 });
         let p = preloaded2_params(&mut rng);
         let q0 = SVector::<f64, 2>::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
         damped_violation::<Preloaded2, 2, 2, 3, 11>(&p, &q0, Damping::Model);
@@ -427,11 +433,11 @@ fn frequency_response_sensitivities_are_central_differences() {
     };
     for _ in 0..5 {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
-        let f1 = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, 16>(&p, &q0)
+        let f1 = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0)
             .unwrap()
             .frequencies_hz[0];
         for f in [0.5 * f1, f1, 1.7 * f1] {
-            response_violation::<HeadNeck4, 4, 3, 6, 16>(&p, &q0, rayleigh, f);
+            response_violation::<HeadNeck4, 4, 3, 6, P4>(&p, &q0, rayleigh, f);
         }
         let p = preloaded2_params(&mut rng);
         let q0 = SVector::<f64, 2>::new(rng.uniform(-0.3, 0.3), rng.uniform(-0.3, 0.3));
@@ -491,13 +497,13 @@ fn elasticities_obey_the_scaling_laws() {
     let is = |n: &str, set: &[&str]| set.iter().any(|s| n.starts_with(s));
     for _ in 0..5 {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
-        let s = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, 16>(&p, &q0).unwrap();
-        let values: [f64; 16] = parameter_values(&p);
+        let s = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0).unwrap();
+        let values: [f64; P4] = parameter_values(&p);
         let e = elasticities(&s.frequencies_hz, &s.d_frequencies_hz, &values).unwrap();
         for i in 0..4 {
             // Mass, inertia and spring scale together (g fixed: gravity's stiffness m g L
             // scales with the masses as the springs do).
-            let sum: f64 = (0..16)
+            let sum: f64 = (0..P4)
                 .filter(|&k| is(names[k], &["m_", "i_", "beta_"]))
                 .map(|k| e[(i, k)])
                 .sum();

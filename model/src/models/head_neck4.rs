@@ -71,6 +71,8 @@ lagrangian! {
             /// Base displacement up.
             z [m],
         }
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         let base = [x, y, z];
         let e_n = [sin(theta_n) * cos(phi_n), sin(theta_n) * sin(phi_n), cos(theta_n)];
         let e_h = [sin(theta_h) * cos(phi_h), sin(theta_h) * sin(phi_h), cos(theta_h)];
@@ -83,8 +85,6 @@ lagrangian! {
         potential = beta_theta_n / 2 * theta_n^2 + beta_theta_h / 2 * (theta_h - theta_n)^2
             + beta_phi_n / 2 * phi_n^2 + beta_phi_h / 2 * (phi_h - phi_n)^2
             + m_n * g * r_n.z + m_h * g * r_h.z;
-        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
-        generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG (its derivatives give the head's
             /// absolute velocity and acceleration).
