@@ -10,6 +10,7 @@ pub mod frf;
 pub mod modal;
 pub mod random;
 pub mod readable;
+pub mod sensitivity;
 pub mod simulate;
 pub mod spectra;
 pub mod stability;

@@ -71,6 +71,8 @@ lagrangian! {
             /// Base displacement up.
             z [m],
         }
+        // Exact parameter derivatives of the linearization (model::analysis::sensitivity).
+        generate { sensitivities }
         let base = [x, y, z];
         let e_n = [sin(theta_n) * cos(phi_n), sin(theta_n) * sin(phi_n), cos(theta_n)];
         let e_h = [sin(theta_h) * cos(phi_h), sin(theta_h) * sin(phi_h), cos(theta_h)];

@@ -64,6 +64,20 @@ pub struct Linearization<const N: usize, const C: usize> {
     pub r0: SVector<f64, N>,
 }
 
+impl<const N: usize, const C: usize> Linearization<N, C> {
+    /// Every matrix and `r0` zero (the starting value of generated code that fills in only
+    /// the non-zero entries).
+    pub fn zeros() -> Self {
+        Linearization {
+            m0: SMatrix::zeros(),
+            c0: SMatrix::zeros(),
+            k0: SMatrix::zeros(),
+            b0: SMatrix::zeros(),
+            r0: SVector::zeros(),
+        }
+    }
+}
+
 /// Output values with their first and second time derivatives.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Outputs<const K: usize> {
@@ -94,4 +108,20 @@ pub struct OutputLinearization<const N: usize, const C: usize, const K: usize> {
     pub a_q: SMatrix<f64, K, N>,
     /// d acceleration / d base acceleration.
     pub a_base: SMatrix<f64, K, C>,
+}
+
+impl<const N: usize, const C: usize, const K: usize> OutputLinearization<N, C, K> {
+    /// Every entry zero (the starting value of generated code that fills in only the
+    /// non-zero entries).
+    pub fn zeros() -> Self {
+        OutputLinearization {
+            value0: SVector::zeros(),
+            p_q: SMatrix::zeros(),
+            p_base: SMatrix::zeros(),
+            a_qdd: SMatrix::zeros(),
+            a_qd: SMatrix::zeros(),
+            a_q: SMatrix::zeros(),
+            a_base: SMatrix::zeros(),
+        }
+    }
 }

@@ -12,6 +12,7 @@ pub mod model_impl;
 pub mod model_type;
 pub mod outputs;
 pub mod parameters;
+pub mod sensitivity;
 pub mod text;
 
 use std::collections::HashMap;
@@ -169,6 +170,10 @@ pub struct Codes {
     pub outputs: Code,
     /// `linearize_outputs`.
     pub output_linear: Code,
+    /// `linearize_with_sensitivities` (with `generate { sensitivities }`).
+    pub sensitivity: Option<Code>,
+    /// `linearize_outputs_with_sensitivities` (with `generate { sensitivities }`).
+    pub output_sensitivity: Option<Code>,
 }
 
 impl Codes {
@@ -183,6 +188,14 @@ impl Codes {
             linear: code(pool, &inputs, &p.linear),
             outputs: code(pool, &inputs, &p.outputs),
             output_linear: code(pool, &inputs, &p.output_linear),
+            sensitivity: p
+                .sensitivity
+                .as_ref()
+                .map(|s| code(pool, &inputs, &s.compiled)),
+            output_sensitivity: p
+                .output_sensitivity
+                .as_ref()
+                .map(|s| code(pool, &inputs, &s.compiled)),
         }
     }
 }
@@ -199,6 +212,21 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let outputs = outputs::items(&cx, &codes);
     let constants = model_type::constants(b, &codes);
     let model_impl = model_impl::item(&cx, b, &text);
+    let np = b.declarations.parameters.len();
+    let p = &b.programs;
+    let (sensitivity, sensitivity_impl) = match (
+        &codes.sensitivity,
+        &p.sensitivity,
+        &codes.output_sensitivity,
+        &p.output_sensitivity,
+    ) {
+        (Some(code), Some(s), Some(out_code), Some(out)) => {
+            let items = sensitivity::items(&cx, code, &s.slots, np);
+            let outputs = sensitivity::output_items(&cx, out_code, &out.slots, np);
+            (quote!(#items #outputs), sensitivity::trait_impl(&cx, np))
+        }
+        _ => (TokenStream::new(), TokenStream::new()),
+    };
     let name = &cx.name;
     // The generated arithmetic is parenthesized by construction and index-heavy; these lints
     // are about hand-written style, not about its correctness.
@@ -221,8 +249,10 @@ pub fn emit(b: &mut Built) -> TokenStream {
             #functions
             #linearization
             #outputs
+            #sensitivity
         }
 
         #model_impl
+        #sensitivity_impl
     }
 }

@@ -70,6 +70,11 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
         ("linearize", codes.linear.ops),
         ("outputs", codes.outputs.ops),
         ("linearize_outputs", codes.output_linear.ops),
+        // 0 when `generate { sensitivities }` is absent, as `outputs` is 0 without outputs.
+        (
+            "linearize_with_sensitivities",
+            codes.sensitivity.as_ref().map_or(0, |c| c.ops),
+        ),
     ]
     .iter()
     .map(|(f, o)| {
@@ -80,7 +85,7 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
     t.extend(quote! {
         /// Operation count of each generated function (binary `+ - * /`, negations and
         /// calls count one; integer powers count their multiplications).
-        pub const OPERATION_COUNTS: [(&'static str, usize); 7] = [#(#ops),*];
+        pub const OPERATION_COUNTS: [(&'static str, usize); 8] = [#(#ops),*];
     });
     t
 }
