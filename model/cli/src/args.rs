@@ -158,7 +158,7 @@ pub struct FrfArgs {
           value_parser = units::frequency, default_value_t = RESPONSE_BAND_HZ.1)]
     pub to: f64,
     /// Number of frequencies.
-    #[arg(long, default_value_t = 200)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 200)]
     pub points: usize,
     /// Machine-readable output.
     #[command(flatten)]
@@ -202,7 +202,7 @@ pub struct SimulateArgs {
           value_parser = units::frequency, default_value_t = 20.0)]
     pub band_high: f64,
     /// Seed of the random excitation.
-    #[arg(long, default_value_t = 1988)]
+    #[arg(long, allow_negative_numbers = true, default_value_t = 1988)]
     pub seed: u64,
     /// A recorded base acceleration: CSV with a time column (s) and an acceleration column
     /// (m/s^2), e.g. `time_s,acceleration_m_s2`; or any CSV with a `time_s` column, such as
@@ -259,7 +259,12 @@ pub struct SpectraArgs {
     #[arg(long, value_name = "NAME")]
     pub output_column: Option<String>,
     /// Welch segment length (samples).
-    #[arg(long, default_value_t = 256, value_name = "SAMPLES")]
+    #[arg(
+        long,
+        allow_negative_numbers = true,
+        default_value_t = 256,
+        value_name = "SAMPLES"
+    )]
     pub segment: usize,
     /// Machine-readable output.
     #[command(flatten)]

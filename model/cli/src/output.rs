@@ -43,6 +43,30 @@ pub fn write_files(table: &Table, out: &OutputArgs) -> Result<(), CliError> {
     Ok(())
 }
 
+/// Refuses `--csv`/`--json` naming the command's own input file (`flag` is how it was given):
+/// writing the result would destroy the data it was computed from.
+pub fn refuse_overwriting_input(
+    out: &OutputArgs,
+    flag: &str,
+    input: Option<&Path>,
+) -> Result<(), CliError> {
+    let Some(input) = input else {
+        return Ok(());
+    };
+    for (name, path) in [("--csv", &out.csv), ("--json", &out.json)] {
+        if let Some(p) = path {
+            if same_file(p, input) {
+                return Err(CliError::msg(format!(
+                    "{name} names the input file `{}` ({flag}): writing the result would \
+                     overwrite the data it is computed from; choose another output file",
+                    input.display()
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// A progress bar of `len` steps (a spinner for `None`) on stderr, hidden when quiet or when
 /// stderr is not a terminal.
 pub fn progress(quiet: bool, len: Option<u64>, msg: &'static str) -> indicatif::ProgressBar {

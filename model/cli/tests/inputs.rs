@@ -249,3 +249,80 @@ fn messages_name_the_flags_the_user_typed() {
         "--band-low 1000 Hz leaves 0 of the data's 97 points (the data cover 1 to 25 Hz)",
     );
 }
+
+/// The trial's `refuse-csv-is-record` and `refuse-fit-csv-is-data`: an output naming the
+/// command's own input file used to overwrite the data it was computed from, with exit 0.
+#[test]
+fn an_output_naming_the_input_file_is_refused_and_the_input_kept() {
+    let run = record("own-input-run.csv", "");
+    succeeds(&[
+        "simulate",
+        "--random",
+        "1",
+        "--duration",
+        "1",
+        "--csv",
+        run.to_str().unwrap(),
+    ]);
+    let before = std::fs::read(&run).unwrap();
+    let path = run.to_str().unwrap();
+    for out in ["--csv", "--json"] {
+        refused(
+            &["simulate", "--record", path, out, path],
+            "names the input file",
+        );
+        refused(
+            &["spectra", "--record", path, out, path],
+            "names the input file",
+        );
+    }
+    let frf = record("own-input-frf.csv", "");
+    succeeds(&["frf", "--csv", frf.to_str().unwrap()]);
+    let frf_before = std::fs::read(&frf).unwrap();
+    let f = frf.to_str().unwrap();
+    refused(
+        &["fit", "--data", f, "--free-gain", "--csv", f],
+        "names the input file",
+    );
+    assert_eq!(
+        std::fs::read(&run).unwrap(),
+        before,
+        "the record was changed"
+    );
+    assert_eq!(
+        std::fs::read(&frf).unwrap(),
+        frf_before,
+        "the FRF was changed"
+    );
+}
+
+/// Negative counts name the flag (clap used to read `-1` as an unknown argument). A usage
+/// error exits with clap's status 2.
+#[test]
+fn a_negative_count_names_its_flag() {
+    for (args, flag) in [
+        (&["frf", "--points", "-1"][..], "--points"),
+        (&["simulate", "--random", "1", "--seed", "-1"][..], "--seed"),
+        (&["spectra", "--segment", "-1"][..], "--segment"),
+    ] {
+        let out = headneck(args);
+        let stderr = String::from_utf8_lossy(&out.stderr);
+        assert_eq!(out.status.code(), Some(2), "{args:?}: {stderr}");
+        assert!(
+            stderr.contains(&format!("invalid value '-1' for '{flag}")),
+            "{args:?}: {stderr}"
+        );
+    }
+}
+
+/// The trial's `chain-spectra-on-frf-csv`: an `frf` CSV given to `spectra` used to be read with
+/// its frequencies as times ("fewer than one segment"); now the column is named.
+#[test]
+fn spectra_refuses_a_frequency_column_as_time() {
+    let frf = record("frf-for-spectra.csv", "");
+    succeeds(&["frf", "--csv", frf.to_str().unwrap()]);
+    refused(
+        &["spectra", "--record", frf.to_str().unwrap()],
+        "the first column `frequency_hz` is not a time",
+    );
+}

@@ -21,6 +21,7 @@ use crate::CliError;
 
 /// Runs `fit`.
 pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
+    crate::output::refuse_overwriting_input(&a.out, "--data", Some(&a.data))?;
     let case = case_named(&a.case)?;
     let channel = match a.channel.as_str() {
         "z" => ThetaH1::CHANNEL_Z,

@@ -21,6 +21,7 @@ const MAX_RANDOM_RATE_HZ: f64 = 1000.0;
 /// Runs `simulate`.
 pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
     refuse_old_input(&a.old_input, "--channel")?;
+    crate::output::refuse_overwriting_input(&a.out, "--record", a.record.as_deref())?;
     if a.case.model.0 != ModelKind::FourDof {
         return Err(CliError::msg(
             "simulate runs the 4-DOF model (HeadNeck4): --model must be 4dof",

@@ -34,6 +34,7 @@ pub fn run(a: &SpectraArgs) -> Result<String, CliError> {
         .record
         .as_deref()
         .ok_or_else(|| CliError::msg("give the record: --record FILE"))?;
+    crate::output::refuse_overwriting_input(&a.out, "--record", Some(path))?;
     let (s, names) = parse(path, &read(path, "record")?, a)?;
     let dt = sample_interval(path, &s.time, &s.lines)?;
     let (lo, hi) = s
@@ -158,7 +159,22 @@ fn parse(path: &Path, text: &str, a: &SpectraArgs) -> Result<(Samples, Names), C
     let time = match &a.time_column {
         Some(n) => n.clone(),
         None if table.index_of("time_s").is_some() => "time_s".into(),
-        None => by_position("time", 0, "--time-column")?,
+        None => {
+            let first = by_position("time", 0, "--time-column")?;
+            // A first column that names a unit other than seconds (an `frf` CSV's
+            // `frequency_hz`) is not a time, whatever its position.
+            if crate::units::column_has_unit(&first) && !first.ends_with("_s") {
+                return Err(CliError::msg(format!(
+                    "{} line {}: the first column `{first}` is not a time (its unit is not s) \
+                     and there is no `time_s` column; spectra needs a time history such as \
+                     `simulate --csv` writes (an `frf` CSV feeds `fit --data`), or name the \
+                     time column with --time-column",
+                    path.display(),
+                    table.header_line
+                )));
+            }
+            first
+        }
     };
     let input = match &a.input_column {
         Some(n) => n.clone(),
