@@ -1,6 +1,7 @@
 //! Rigid-body properties: inertia tensors, the parallel-axis theorem, the combination of head
 //! and helmet into one body, and physical validity checks with a tolerance.
 
+use model::analysis::readable::readable;
 use nalgebra::{Matrix3, Vector3};
 use std::fmt;
 
@@ -34,25 +35,43 @@ pub enum PropertyError {
     },
 }
 
+/// kg·m² to the kg·cm² users read (Table 6's unit).
+const KG_M2_TO_KG_CM2: f64 = 1e4;
+
 impl fmt::Display for PropertyError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
             PropertyError::Mass(m) => write!(f, "mass must be positive and finite, got {m} kg"),
             PropertyError::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
             PropertyError::NotSymmetric => write!(f, "the inertia tensor is not symmetric"),
-            PropertyError::Hanging { segment, drop_cm } => write!(
-                f,
-                "the {segment} is {drop_cm:.2} cm below its pivot: the model describes an upright \
-                 head on an upright neck (check the signs and units of the locations)"
-            ),
+            PropertyError::Hanging { segment, drop_cm } => {
+                // A CG exactly level with its pivot is "at", not "-0.00 cm below", it.
+                let place = if *drop_cm > 0.0 {
+                    format!("{} cm below", readable(*drop_cm))
+                } else {
+                    "level with".to_string()
+                };
+                write!(
+                    f,
+                    "the {segment} is {place} its pivot: the model describes an upright head on \
+                     an upright neck (check the signs and units of the locations)"
+                )
+            }
+            // Messages in the convention's kg*cm^2 (README, "Units"); the fields stay SI.
             PropertyError::NotPositive { smallest } => write!(
                 f,
-                "the inertia tensor is not positive semi-definite (principal moment {smallest} kg m^2)"
+                "the inertia tensor is not positive semi-definite (principal moment {} kg*cm^2)",
+                readable(smallest * KG_M2_TO_KG_CM2)
             ),
             PropertyError::TriangleInequality { principal } => write!(
                 f,
-                "principal moments {principal:?} kg m^2 violate the triangle inequality \
-                 (each must not exceed the sum of the other two)"
+                "principal moments [{}] kg*cm^2 violate the triangle inequality (each must not \
+                 exceed the sum of the other two)",
+                principal
+                    .iter()
+                    .map(|m| readable(m * KG_M2_TO_KG_CM2))
+                    .collect::<Vec<_>>()
+                    .join(", ")
             ),
         }
     }
