@@ -297,7 +297,10 @@ def report_consistent(path):
 # The dimensionless columns units.md allows without a suffix, and the unit suffixes.
 DIMENSIONLESS = re.compile(r"^(mode|case|model|reading|row|entry|quantity|unit|value|std_error|"
                            r"helmet|name|verdict|stable|damping_ratio|zeta\w*|coherence\w*|"
-                           r"transmissibility\w*|r2|r_squared|index|channel|dof|kind)$")
+                           r"transmissibility\w*|r2|r_squared|index|channel|dof|kind|"
+                           # model/cli/src/units.rs DIMENSIONLESS_COLUMNS
+                           r"treatment|head_bobbing|input_gain\w*|correlation_beta_zeta|"
+                           r"consistent_stable|head_transmissibility_mag|curve|\w+_normalised)$")
 UNIT_SUFFIX = re.compile(r"_(cm|kg|kg_cm2|n_cm_per_rad|n_cm_s_per_rad|m_s2|rad|deg|hz|s|"
                          r"rad_per_m_s2|m2_s4_per_hz|rad2_per_hz|\w+_per_\w+)$")
 

@@ -350,6 +350,15 @@ fn apply_aviator(av: &mut Aviator, f: &AviatorFile) -> Result<(), String> {
     }
     if let Some(p) = f.pivot_cm {
         check_location("aviator.pivot_cm", &p)?;
+        // P is the top of the neck, measured from the C7-T1 origin O: the model is an upright
+        // neck (an inverted pendulum), so P must be above O.
+        if p[2] <= 0.0 {
+            return Err(format!(
+                "aviator.pivot_cm = [{}] cm puts the head pivot P at or below the C7-T1 origin O \
+                 (its z must be positive): the model describes an upright neck (a sign slip?)",
+                p.map(readable).join(", ")
+            ));
+        }
         av.pivot_cm = p;
     }
     Ok(())
@@ -399,6 +408,14 @@ mod tests {
                 "assumptions.ear_canal_cm",
             ),
             ("[aviator]\npivot_cm = [0, 0, 250]\n", "aviator.pivot_cm"),
+            (
+                "[aviator]\npivot_cm = [0, 0, 0]\n",
+                "aviator.pivot_cm = [0, 0, 0] cm puts",
+            ),
+            (
+                "[aviator]\npivot_cm = [-1, -1, -1]\n",
+                "aviator.pivot_cm = [-1, -1, -1] cm",
+            ),
             (
                 "[aviator.head]\nlocation_cm = [0, -101, 0]\n",
                 "aviator.head.location_cm",

@@ -127,7 +127,15 @@ pub fn properties_with(
     let helmet_cg = ear + vec_cm(h.cg_cm);
     let i_ear = Matrix3::from_diagonal(&Vector3::from(h.inertia_kg_cm2.map(kg_cm2_to_kg_m2)));
     let helmet = RigidBody::from_inertia_about(h.mass_kg, helmet_cg, ear, i_ear);
-    helmet.validate()?;
+    helmet.validate().map_err(|e| match e {
+        PropertyError::TriangleInequality { .. } | PropertyError::NotPositive { .. } => {
+            PropertyError::HelmetAboutEarCanal {
+                case: case.name(),
+                inner: Box::new(e),
+            }
+        }
+        other => other,
+    })?;
     let head = RigidBody::from_principal(
         av.head.mass_kg,
         vec_cm(av.head.location_cm),
@@ -420,6 +428,32 @@ mod tests {
         assert!(
             params.i_yz_p != 0.0,
             "a lateral CG offset creates a product of inertia"
+        );
+    }
+}
+
+#[cfg(test)]
+mod ear_canal_tests {
+    use super::*;
+
+    /// The trial's `helmets.center.cg_cm = [-1, -1, -1]`: the moments about the ear canal,
+    /// moved to a CG that far away, break the triangle inequality; the error says where the
+    /// moments were given and which fields to check.
+    #[test]
+    fn a_helmet_cg_too_far_from_the_ear_canal_names_the_assumption() {
+        let mut h = HelmetCase::Center.helmet();
+        h.cg_cm = [-1.0, -1.0, -1.0];
+        let e = properties_with(&AVIATOR_50TH, &h, &Assumptions::default()).unwrap_err();
+        assert!(
+            matches!(e, PropertyError::HelmetAboutEarCanal { .. }),
+            "{e:?}"
+        );
+        let text = e.to_string();
+        assert!(
+            text.contains("given about the ear canal")
+                && text.contains("helmets.center.cg_cm")
+                && text.contains("kg*cm^2"),
+            "{text}"
         );
     }
 }

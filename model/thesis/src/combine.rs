@@ -24,6 +24,15 @@ pub enum PropertyError {
         /// Principal moments, kg·m².
         principal: [f64; 3],
     },
+    /// The helmet's moments, given about the ear canal (Table 6), moved to its CG by the
+    /// parallel-axis theorem, are not a rigid body's: its CG is too far from the ear-canal
+    /// point for those moments.
+    HelmetAboutEarCanal {
+        /// The helmet case's short name (`center`, ...), as the parameter file's section.
+        case: &'static str,
+        /// What the moved tensor violates.
+        inner: Box<PropertyError>,
+    },
     /// A segment hangs from its pivot: the model is of an upright head on an upright neck
     /// (inverted pendulums held by springs), so a CG at or below its pivot is outside it - in
     /// practice a sign or unit slip in a location.
@@ -43,6 +52,14 @@ impl fmt::Display for PropertyError {
         match self {
             PropertyError::Mass(m) => write!(f, "mass must be positive and finite, got {m} kg"),
             PropertyError::NonFinite(what) => write!(f, "{what} contains NaN or infinity"),
+            PropertyError::HelmetAboutEarCanal { case, inner } => write!(
+                f,
+                "the helmet's moments of inertia, given about the ear canal \
+                 (assumptions.ear_canal_cm) and moved to its CG (helmets.{case}.cg_cm, from the \
+                 ear canal), are not a rigid body's: {inner}; the CG is too far from the ear \
+                 canal for these moments (check helmets.{case}.cg_cm and \
+                 helmets.{case}.inertia_kg_cm2)"
+            ),
             PropertyError::NotSymmetric => write!(f, "the inertia tensor is not symmetric"),
             PropertyError::Hanging { segment, drop_cm } => {
                 // A CG exactly level with its pivot is "at", not "-0.00 cm below", it.

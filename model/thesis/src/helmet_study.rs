@@ -230,7 +230,9 @@ pub fn stability_threshold(
             return Err(StudyError::NotFound(
                 "no beta_thetaH up to 1e8 N*cm/rad stabilizes the operating point: another \
                  mode stays unstable, so the other springs (beta_thetaN, ...) are too weak for \
-                 the masses, lever arms and gravity given"
+                 the masses, lever arms and gravity given (in a parameter file: \
+                 assumptions.beta_theta_n_n_cm_per_rad, beta_phi_n_n_cm_per_rad, \
+                 beta_phi_h_n_cm_per_rad)"
                     .into(),
             ));
         }

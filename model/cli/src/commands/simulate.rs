@@ -213,6 +213,12 @@ fn excitation(a: &SimulateArgs) -> Result<Channel, CliError> {
     if let Some(peak) = a.sine {
         Channel::sine_acceleration(peak, a.frequency, 0.0).map_err(CliError::from_source)
     } else if let Some(rms) = a.random {
+        if !(rms.is_finite() && rms >= 0.0) {
+            return Err(CliError::msg(format!(
+                "--random must be a non-negative finite RMS base acceleration (m/s^2), found {}",
+                readable(rms)
+            )));
+        }
         let fs = (1.0 / a.step).min(MAX_RANDOM_RATE_HZ);
         let n = (a.duration * fs).ceil() as usize + 2;
         let acc = band_limited_noise(n, fs, a.band_low, a.band_high, rms, a.seed)
