@@ -326,3 +326,12 @@ fn spectra_refuses_a_frequency_column_as_time() {
         "the first column `frequency_hz` is not a time",
     );
 }
+
+/// The trial's `x-simulate-random-neg1`: the message names `--random` (it said "RMS -1").
+#[test]
+fn a_negative_random_rms_names_its_flag() {
+    refused(
+        &["simulate", "--random", "-1"],
+        "--random must be a non-negative finite RMS base acceleration (m/s^2), found -1",
+    );
+}
