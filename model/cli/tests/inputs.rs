@@ -1,26 +1,8 @@
 //! Inputs a user types or feeds: what one command refused and another accepted is refused
 //! everywhere, before any work or file is written; what is normal data is accepted.
 
-use std::process::Command;
-
-fn headneck(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_headneck"))
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-/// Runs a command that must succeed and returns its standard output.
-fn succeeds(args: &[&str]) -> String {
-    let out = headneck(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
+mod common;
+use common::{headneck, succeeds};
 
 fn refused(args: &[&str], message: &str) {
     let out = headneck(args);

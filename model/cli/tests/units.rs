@@ -3,26 +3,9 @@
 //! whose meaning changed are refused naming the new one, and no message prints a 300-digit,
 //! infinite or unit-less number. Each test is a reproduction from the 223-input trial (#12).
 
+mod common;
+use common::{headneck, succeeds};
 use std::path::PathBuf;
-use std::process::Command;
-
-fn headneck(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_headneck"))
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn succeeds(args: &[&str]) -> String {
-    let out = headneck(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
 
 /// Runs a command that must fail with `code` and returns its standard error.
 fn fails(args: &[&str], code: i32) -> String {

@@ -3,26 +3,9 @@
 //! do; and every CSV/JSON column the command writes names its unit or is documented as
 //! dimensionless (README, "Units").
 
+mod common;
+use common::{headneck, succeeds};
 use std::path::{Path, PathBuf};
-use std::process::Command;
-
-fn headneck(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_headneck"))
-        .arg("--quiet")
-        .args(args)
-        .output()
-        .unwrap()
-}
-
-fn succeeds(args: &[&str]) -> String {
-    let out = headneck(args);
-    assert!(
-        out.status.success(),
-        "{args:?}: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    String::from_utf8_lossy(&out.stdout).into_owned()
-}
 
 fn scratch(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("headneck-workflow-{name}-{}", std::process::id()));
