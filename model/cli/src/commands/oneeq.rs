@@ -22,7 +22,7 @@ pub fn run(a: &OneeqArgs, inp: &Inputs) -> Result<String, CliError> {
         for c in &rows {
             let r = &c.run.row;
             full.push_str(&format!(
-                "\n{} ({}), BTHETH = {}: what ONEEQ printed (FTFREQ emulated)\n{}\n\
+                "\n{} ({}), BTHETH = {} N*cm/rad: what ONEEQ printed (FTFREQ emulated)\n{}\n\
                  periodogram option, a transfer estimate (not what ONEEQ printed):\n{}",
                 r.case.name(),
                 r.treatment,
