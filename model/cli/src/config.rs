@@ -409,14 +409,6 @@ mod tests {
             ),
             ("[aviator]\npivot_cm = [0, 0, 250]\n", "aviator.pivot_cm"),
             (
-                "[aviator]\npivot_cm = [0, 0, 0]\n",
-                "aviator.pivot_cm = [0, 0, 0] cm puts",
-            ),
-            (
-                "[aviator]\npivot_cm = [-1, -1, -1]\n",
-                "aviator.pivot_cm = [-1, -1, -1] cm",
-            ),
-            (
                 "[aviator.head]\nlocation_cm = [0, -101, 0]\n",
                 "aviator.head.location_cm",
             ),
@@ -430,6 +422,20 @@ mod tests {
                 e.contains(field) && e.contains("beyond 100 cm"),
                 "{file}: {e}"
             );
+        }
+        // The head pivot P at or below the C7-T1 origin O: a hanging neck, refused naming the key.
+        for (file, field) in [
+            (
+                "[aviator]\npivot_cm = [0, 0, 0]\n",
+                "aviator.pivot_cm = [0, 0, 0] cm puts the head pivot P at or below",
+            ),
+            (
+                "[aviator]\npivot_cm = [-1, -1, -1]\n",
+                "aviator.pivot_cm = [-1, -1, -1] cm puts",
+            ),
+        ] {
+            let e = parse(file).unwrap_err().to_string();
+            assert!(e.contains(field), "{file}: {e}");
         }
         for (file, field) in [
             ("[aviator.head]\nmass_kg = 1e300\n", "aviator.head.mass_kg"),
