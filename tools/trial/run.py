@@ -294,15 +294,28 @@ def report_consistent(path):
     return None
 
 
-# The dimensionless columns units.md allows without a suffix, and the unit suffixes.
-DIMENSIONLESS = re.compile(r"^(mode|case|model|reading|row|entry|quantity|unit|value|std_error|"
-                           r"helmet|name|verdict|stable|damping_ratio|zeta\w*|coherence\w*|"
-                           r"transmissibility\w*|r2|r_squared|index|channel|dof|kind|"
-                           # model/cli/src/units.rs DIMENSIONLESS_COLUMNS
-                           r"treatment|head_bobbing|input_gain\w*|correlation_beta_zeta|"
-                           r"consistent_stable|head_transmissibility_mag|curve|\w+_normalised)$")
-UNIT_SUFFIX = re.compile(r"_(cm|kg|kg_cm2|n_cm_per_rad|n_cm_s_per_rad|m_s2|rad|deg|hz|s|"
-                         r"rad_per_m_s2|m2_s4_per_hz|rad2_per_hz|\w+_per_\w+)$")
+def _unit_rule():
+    """The CLI's own column rule, read from model/cli/src/units.rs (DIMENSIONLESS_COLUMNS,
+    UNIT_SUFFIXES, NORMALISED_SUFFIX), so that the trial cannot drift from it."""
+    src = open(os.path.join(ROOT, "model", "cli", "src", "units.rs"), encoding="utf-8").read()
+
+    def strings(const):
+        body = re.search(r"pub const %s: &\[&str\] = &\[(.*?)\];" % const, src, re.S).group(1)
+        return re.findall(r'"([^"]*)"', body)
+
+    normalised = re.search(r'pub const NORMALISED_SUFFIX: &str = "([^"]*)";', src).group(1)
+    return set(strings("DIMENSIONLESS_COLUMNS")), tuple(strings("UNIT_SUFFIXES")) + (normalised,)
+
+
+DIMENSIONLESS, UNIT_SUFFIXES = _unit_rule()
+
+
+def column_has_unit(name):
+    """units.rs `column_has_unit`: lower-case ASCII, a unit suffix (not a bare torque unit)
+    or a documented dimensionless column."""
+    spelled = re.fullmatch(r"[a-z0-9_]+", name) is not None
+    torque_only = name.endswith("_n_cm") or name.endswith("_n_m")
+    return spelled and not torque_only and (name in DIMENSIONLESS or name.endswith(UNIT_SUFFIXES))
 
 
 def check_output(check, cwd, stdout, stderr):
@@ -339,7 +352,7 @@ def check_output(check, cwd, stdout, stderr):
             header = next((l for l in open(p, encoding="utf-8", errors="replace")
                            if l.strip() and not l.startswith("#")), "")
             bad = [h.strip() for h in header.strip().split(",")
-                   if not (UNIT_SUFFIX.search(h.strip().lower()) or DIMENSIONLESS.match(h.strip().lower()))]
+                   if not column_has_unit(h.strip())]
             if bad:
                 return "CSV columns without a unit: " + ", ".join(bad)
         else:
