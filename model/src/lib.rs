@@ -35,6 +35,7 @@
 extern crate self as model;
 
 pub mod analysis;
+pub mod dynamic;
 pub mod models;
 pub mod runtime;
 

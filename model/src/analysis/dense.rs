@@ -3,7 +3,7 @@
 //! `SMatrix<f64, N, N>` (they need a `typenum` dimension that a const parameter cannot prove),
 //! so the analyses factorize dynamic copies; the copies are small (N <= a dozen).
 
-use nalgebra::{DMatrix, DVector, SMatrix, SVector};
+use nalgebra::{Complex, DMatrix, DVector, SMatrix, SVector};
 
 /// A dynamic copy of a static matrix.
 pub fn dmatrix<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
@@ -22,57 +22,79 @@ pub fn svector<const R: usize>(v: &DVector<f64>) -> Option<SVector<f64, R>> {
 
 /// Solves `A X = B` for a small complex square `A` (`n x n`, row-major arrays) and `m`
 /// right-hand sides, by Gaussian elimination with partial pivoting, in place and without
-/// allocation. Returns `false` when `A` is singular to working precision.
+/// allocation ([`solve_complex_rows`] on the arrays' rows). Returns `false` when `A` is
+/// singular to working precision.
 ///
 /// nalgebra's LU cannot be called on `SMatrix<Complex<f64>, N, N>` for a generic `N` (see the
 /// module docs), and the frequency response solves one such system per frequency, so this
 /// allocation-free elimination is what keeps a 10,000-point response within milliseconds.
 pub fn solve_complex_in_place<const N: usize, const M: usize>(
-    a: &mut [[nalgebra::Complex<f64>; N]; N],
-    b: &mut [[nalgebra::Complex<f64>; M]; N],
+    a: &mut [[Complex<f64>; N]; N],
+    b: &mut [[Complex<f64>; M]; N],
 ) -> bool {
+    solve_complex_rows(a.as_flattened_mut(), N, b.as_flattened_mut(), M)
+}
+
+/// Solves `A X = B` in place for a complex `A` of `n x n` and `B` of `n x m`, both row-major
+/// slices (`a[i * n + j]`, `b[i * m + j]`), by Gaussian elimination with partial pivoting;
+/// `X` replaces `B`. Returns `false` when `A` is singular to working precision (a pivot below
+/// `1e-14` times the largest entry) or when the slices do not have those lengths.
+pub fn solve_complex_rows(
+    a: &mut [Complex<f64>],
+    n: usize,
+    b: &mut [Complex<f64>],
+    m: usize,
+) -> bool {
+    if a.len() != n * n || b.len() != n * m {
+        return false;
+    }
     let scale = a
         .iter()
-        .flatten()
         .map(|z| z.norm())
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    for col in 0..N {
+    for col in 0..n {
         let mut piv = col;
-        for r in col + 1..N {
-            if a[r][col].norm() > a[piv][col].norm() {
+        for r in col + 1..n {
+            if a[r * n + col].norm() > a[piv * n + col].norm() {
                 piv = r;
             }
         }
-        if a[piv][col].norm() <= 1e-14 * scale {
+        if a[piv * n + col].norm() <= 1e-14 * scale {
             return false;
         }
-        a.swap(col, piv);
-        b.swap(col, piv);
-        let inv = a[col][col].inv();
-        for r in col + 1..N {
-            let f = a[r][col] * inv;
-            if f == nalgebra::Complex::new(0.0, 0.0) {
+        if piv != col {
+            for c in 0..n {
+                a.swap(col * n + c, piv * n + c);
+            }
+            for c in 0..m {
+                b.swap(col * m + c, piv * m + c);
+            }
+        }
+        let inv = a[col * n + col].inv();
+        for r in col + 1..n {
+            let f = a[r * n + col] * inv;
+            if f == Complex::new(0.0, 0.0) {
                 continue;
             }
-            for c in col..N {
-                let v = a[col][c];
-                a[r][c] -= f * v;
+            for c in col..n {
+                let v = a[col * n + c];
+                a[r * n + c] -= f * v;
             }
-            for c in 0..M {
-                let v = b[col][c];
-                b[r][c] -= f * v;
+            for c in 0..m {
+                let v = b[col * m + c];
+                b[r * m + c] -= f * v;
             }
         }
     }
-    for col in (0..N).rev() {
-        let inv = a[col][col].inv();
-        for c in 0..M {
-            let mut s = b[col][c];
-            for k in col + 1..N {
-                s -= a[col][k] * b[k][c];
+    for col in (0..n).rev() {
+        let inv = a[col * n + col].inv();
+        for c in 0..m {
+            let mut s = b[col * m + c];
+            for k in col + 1..n {
+                s -= a[col * n + k] * b[k * m + c];
             }
-            b[col][c] = s * inv;
+            b[col * m + c] = s * inv;
         }
     }
     true

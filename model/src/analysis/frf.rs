@@ -7,10 +7,11 @@
 //! transmissibility is `T(jw) = (-w^2 A_qdd + j w A_qd + A_q) H(jw) + A_base` (dimensionless for
 //! a position output: output acceleration per base acceleration).
 
-use nalgebra::{Complex, SMatrix};
+use nalgebra::{Complex, DMatrix, SMatrix};
 
-use super::dense::solve_complex_in_place;
+use super::dense::solve_complex_rows;
 use super::error::AnalysisError;
+use crate::dynamic::{DynLinearization, DynOutputLinearization};
 use crate::{Linearization, OutputLinearization};
 
 /// Which entry of a model's frequency response is meant: a coordinate's response or an
@@ -81,41 +82,129 @@ pub fn frequency_response<const N: usize, const C: usize>(
     c: &SMatrix<f64, N, N>,
     frequency_hz: &[f64],
 ) -> Result<FrequencyResponse<N, C>, AnalysisError> {
-    check_frequencies(frequency_hz)?;
-    let finite = lin
-        .m0
-        .iter()
-        .chain(lin.k0.iter())
-        .chain(c.iter())
-        .chain(lin.b0.iter());
-    if !finite.into_iter().all(|v| v.is_finite()) {
-        return Err(AnalysisError::NonFinite("the linear matrices"));
-    }
+    let system = System {
+        n: N,
+        c: C,
+        m0: lin.m0.as_slice(),
+        k0: lin.k0.as_slice(),
+        damping: c.as_slice(),
+        b0: lin.b0.as_slice(),
+    };
+    system.check(frequency_hz)?;
     let zero = Complex::new(0.0, 0.0);
     let mut h = Vec::with_capacity(frequency_hz.len());
     for &f in frequency_hz {
-        let w = 2.0 * std::f64::consts::PI * f;
         let mut a = [[zero; N]; N];
         let mut b = [[zero; C]; N];
-        for i in 0..N {
-            for j in 0..N {
-                a[i][j] = Complex::new(lin.k0[(i, j)] - w * w * lin.m0[(i, j)], w * c[(i, j)]);
-            }
-            for j in 0..C {
-                b[i][j] = Complex::new(-lin.b0[(i, j)], 0.0);
-            }
-        }
-        if !solve_complex_in_place(&mut a, &mut b) {
-            return Err(AnalysisError::Invalid(format!(
-                "the dynamic stiffness is singular at {f} Hz (an undamped resonance on the grid)"
-            )));
-        }
+        system.solve(f, a.as_flattened_mut(), b.as_flattened_mut())?;
         h.push(SMatrix::<Complex<f64>, N, C>::from_fn(|i, j| b[i][j]));
     }
     Ok(FrequencyResponse {
         frequency_hz: frequency_hz.to_vec(),
         h,
     })
+}
+
+/// `H(jw)` at each frequency for a model whose sizes are known at run time: one `n x c`
+/// complex matrix per frequency (see [`FrequencyResponse`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynFrequencyResponse {
+    /// Frequencies, Hz (strictly increasing, positive).
+    pub frequency_hz: Vec<f64>,
+    /// Coordinate response per unit base acceleration.
+    pub h: Vec<DMatrix<Complex<f64>>>,
+}
+
+/// [`frequency_response`] of a [`DynLinearization`] with the `n x n` damping matrix `c`
+/// (C0, or a matrix from [`super::modal::damping_matrix_dyn`]).
+pub fn frequency_response_dyn(
+    lin: &DynLinearization,
+    c: &DMatrix<f64>,
+    frequency_hz: &[f64],
+) -> Result<DynFrequencyResponse, AnalysisError> {
+    let (n, nc) = (lin.dof(), lin.channels());
+    if c.shape() != (n, n) || lin.k0.shape() != (n, n) || lin.b0.nrows() != n {
+        return Err(AnalysisError::Invalid(format!(
+            "the damping matrix is {}x{} for a {n}-coordinate linearization",
+            c.nrows(),
+            c.ncols()
+        )));
+    }
+    let system = System {
+        n,
+        c: nc,
+        m0: lin.m0.as_slice(),
+        k0: lin.k0.as_slice(),
+        damping: c.as_slice(),
+        b0: lin.b0.as_slice(),
+    };
+    system.check(frequency_hz)?;
+    let zero = Complex::new(0.0, 0.0);
+    let mut a = vec![zero; n * n];
+    let mut b = vec![zero; n * nc];
+    let mut h = Vec::with_capacity(frequency_hz.len());
+    for &f in frequency_hz {
+        system.solve(f, &mut a, &mut b)?;
+        h.push(DMatrix::from_fn(n, nc, |i, j| b[i * nc + j]));
+    }
+    Ok(DynFrequencyResponse {
+        frequency_hz: frequency_hz.to_vec(),
+        h,
+    })
+}
+
+/// The matrices of `-(K0 - w^2 M0 + j w C) H = B0`, column-major as nalgebra stores them.
+struct System<'a> {
+    n: usize,
+    c: usize,
+    m0: &'a [f64],
+    k0: &'a [f64],
+    damping: &'a [f64],
+    b0: &'a [f64],
+}
+
+impl System<'_> {
+    /// The grid and the matrices, checked once for every frequency.
+    fn check(&self, frequency_hz: &[f64]) -> Result<(), AnalysisError> {
+        check_frequencies(frequency_hz)?;
+        let finite = self
+            .m0
+            .iter()
+            .chain(self.k0)
+            .chain(self.damping)
+            .chain(self.b0);
+        if !finite.into_iter().all(|v| v.is_finite()) {
+            return Err(AnalysisError::NonFinite("the linear matrices"));
+        }
+        Ok(())
+    }
+
+    /// `H(j 2 pi f)` into `b` (row-major `n x c`), with `a` (`n x n`) as work space.
+    fn solve(
+        &self,
+        f: f64,
+        a: &mut [Complex<f64>],
+        b: &mut [Complex<f64>],
+    ) -> Result<(), AnalysisError> {
+        let (n, nc) = (self.n, self.c);
+        let w = 2.0 * std::f64::consts::PI * f;
+        for i in 0..n {
+            for j in 0..n {
+                let k = i + j * n;
+                a[i * n + j] = Complex::new(self.k0[k] - w * w * self.m0[k], w * self.damping[k]);
+            }
+            for j in 0..nc {
+                b[i * nc + j] = Complex::new(-self.b0[i + j * n], 0.0);
+            }
+        }
+        if solve_complex_rows(a, n, b, nc) {
+            Ok(())
+        } else {
+            Err(AnalysisError::Invalid(format!(
+                "the dynamic stiffness is singular at {f} Hz (an undamped resonance on the grid)"
+            )))
+        }
+    }
 }
 
 impl<const N: usize, const C: usize> FrequencyResponse<N, C> {
@@ -143,6 +232,45 @@ impl<const N: usize, const C: usize> FrequencyResponse<N, C> {
                 g * h + out.a_base.map(|v| Complex::new(v, 0.0))
             })
             .collect()
+    }
+}
+
+impl DynFrequencyResponse {
+    /// The response of coordinate `i` to channel `j` at every frequency (`None` out of range).
+    pub fn series(&self, i: usize, j: usize) -> Option<Vec<Complex<f64>>> {
+        self.h.iter().map(|m| m.get((i, j)).copied()).collect()
+    }
+
+    /// Transmissibility from base acceleration to the output accelerations, `k x c` per
+    /// frequency; `None` if `out` does not belong to this response's model (sizes differ).
+    pub fn transmissibility(
+        &self,
+        out: &DynOutputLinearization,
+    ) -> Option<Vec<DMatrix<Complex<f64>>>> {
+        let (n, c) = self
+            .h
+            .first()
+            .map_or((out.a_q.ncols(), out.a_base.ncols()), |h| h.shape());
+        if out.a_q.ncols() != n || out.a_base.ncols() != c {
+            return None;
+        }
+        let k = out.outputs();
+        Some(
+            self.frequency_hz
+                .iter()
+                .zip(&self.h)
+                .map(|(&f, h)| {
+                    let w = 2.0 * std::f64::consts::PI * f;
+                    let g = DMatrix::from_fn(k, n, |i, j| {
+                        Complex::new(
+                            out.a_q[(i, j)] - w * w * out.a_qdd[(i, j)],
+                            w * out.a_qd[(i, j)],
+                        )
+                    });
+                    g * h + out.a_base.map(|v| Complex::new(v, 0.0))
+                })
+                .collect(),
+        )
     }
 }
 

@@ -118,8 +118,20 @@ pub fn damping_matrix<const N: usize>(
     k0: &SMatrix<f64, N, N>,
     damping: Damping,
 ) -> Result<SMatrix<f64, N, N>, AnalysisError> {
+    let c = damping_matrix_dyn(&dmatrix(m0), &dmatrix(c0), &dmatrix(k0), damping)?;
+    Ok(SMatrix::<f64, N, N>::from_column_slice(c.as_slice()))
+}
+
+/// [`damping_matrix`] on dynamic matrices: `C0`, `alpha M0 + beta K0`, or the modal damping
+/// matrix `M0 Phi diag(2 zeta omega_i) Phi^T M0` of the undamped modes.
+pub fn damping_matrix_dyn(
+    m0: &DMatrix<f64>,
+    c0: &DMatrix<f64>,
+    k0: &DMatrix<f64>,
+    damping: Damping,
+) -> Result<DMatrix<f64>, AnalysisError> {
     match damping {
-        Damping::Model => Ok(*c0),
+        Damping::Model => Ok(c0.clone()),
         Damping::Rayleigh { alpha, beta } => Ok(m0 * alpha + k0 * beta),
         Damping::Modal { ratio } => {
             if !(ratio.is_finite() && ratio >= 0.0) {
@@ -127,18 +139,16 @@ pub fn damping_matrix<const N: usize>(
                     "a modal damping ratio must be finite and >= 0, got {ratio}"
                 )));
             }
-            let modes = undamped_modes(m0, k0)?;
-            let m = dmatrix(m0);
+            let modes = undamped_modes_dyn(m0, k0)?;
             let phi = &modes.shapes;
             let d = DMatrix::from_diagonal(&nalgebra::DVector::from_iterator(
-                N,
+                m0.nrows(),
                 modes
                     .eigenvalues
                     .iter()
                     .map(|&l| 2.0 * ratio * l.max(0.0).sqrt()),
             ));
-            let c = &m * phi * d * phi.transpose() * &m;
-            Ok(SMatrix::<f64, N, N>::from_column_slice(c.as_slice()))
+            Ok(m0 * phi * d * phi.transpose() * m0)
         }
     }
 }
@@ -170,21 +180,30 @@ pub fn damped_modes<const N: usize>(
     c: &SMatrix<f64, N, N>,
     k0: &SMatrix<f64, N, N>,
 ) -> Result<Vec<DampedMode>, AnalysisError> {
-    let m = dmatrix(m0);
-    check_finite(&m, "the mass matrix")?;
-    let chol = m
+    damped_modes_dyn(&dmatrix(m0), &dmatrix(c), &dmatrix(k0))
+}
+
+/// [`damped_modes`] on dynamic matrices.
+pub fn damped_modes_dyn(
+    m0: &DMatrix<f64>,
+    c: &DMatrix<f64>,
+    k0: &DMatrix<f64>,
+) -> Result<Vec<DampedMode>, AnalysisError> {
+    let n = m0.nrows();
+    check_finite(m0, "the mass matrix")?;
+    let chol = m0
         .clone()
         .cholesky()
         .ok_or_else(|| AnalysisError::MassNotPositiveDefinite {
-            smallest: m.clone().symmetric_eigen().eigenvalues.min(),
+            smallest: m0.clone().symmetric_eigen().eigenvalues.min(),
         })?;
-    let mk = chol.solve(&dmatrix(k0));
-    let mc = chol.solve(&dmatrix(c));
-    let a = faer::Mat::<f64>::from_fn(2 * N, 2 * N, |i, j| match (i < N, j < N) {
+    let mk = chol.solve(k0);
+    let mc = chol.solve(c);
+    let a = faer::Mat::<f64>::from_fn(2 * n, 2 * n, |i, j| match (i < n, j < n) {
         (true, true) => 0.0,
-        (true, false) => f64::from(u8::from(j - N == i)),
-        (false, true) => -mk[(i - N, j)],
-        (false, false) => -mc[(i - N, j - N)],
+        (true, false) => f64::from(u8::from(j - n == i)),
+        (false, true) => -mk[(i - n, j)],
+        (false, false) => -mc[(i - n, j - n)],
     });
     let values = a
         .eigenvalues()

@@ -2,8 +2,11 @@
 //! inertia is non-physical) and `K0` positive definite on it (every `omega^2 > 0`); an unstable
 //! configuration is reported naming the offending mode and its dominant coordinate.
 
+use nalgebra::DMatrix;
+
+use super::dense::dmatrix;
 use super::error::AnalysisError;
-use super::modal::{undamped_modes, Modes};
+use super::modal::{undamped_modes_dyn, Modes};
 use crate::Linearization;
 
 /// A mode with negative (or zero) stiffness.
@@ -50,7 +53,24 @@ pub fn stability<const N: usize, const C: usize>(
     lin: &Linearization<N, C>,
     names: &[&str; N],
 ) -> Result<Stability, AnalysisError> {
-    let modes = undamped_modes(&lin.m0, &lin.k0)?;
+    stability_dyn(&dmatrix(&lin.m0), &dmatrix(&lin.k0), names)
+}
+
+/// [`stability`] of the undamped modes of `(m0, k0)` on dynamic matrices; `names` label the
+/// coordinates (one per row).
+pub fn stability_dyn(
+    m0: &DMatrix<f64>,
+    k0: &DMatrix<f64>,
+    names: &[&str],
+) -> Result<Stability, AnalysisError> {
+    if names.len() != m0.nrows() {
+        return Err(AnalysisError::Invalid(format!(
+            "{} coordinate names for a {}-coordinate model",
+            names.len(),
+            m0.nrows()
+        )));
+    }
+    let modes = undamped_modes_dyn(m0, k0)?;
     let scale = modes
         .eigenvalues
         .iter()
