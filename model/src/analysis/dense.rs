@@ -99,3 +99,44 @@ pub fn solve_complex_rows(
     }
     true
 }
+
+/// `a b` for dynamic matrices, computed as nalgebra computes the product of *fixed-size*
+/// matrices: column by column, each a matrix-vector product (`gemv`). nalgebra multiplies
+/// dynamic matrices larger than 5 x 5 with `matrixmultiply`'s blocked kernels instead, whose
+/// sums run in another order; the analyses that take a model of any size use this product so
+/// that a generated model reached through the dynamic interface gives the bits its fixed-size
+/// path gave (the golden outputs of `headneck`).
+pub fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
+    let mut c = DMatrix::zeros(a.nrows(), b.ncols());
+    for j in 0..b.ncols() {
+        c.column_mut(j).gemv(1.0, a, &b.column(j), 0.0);
+    }
+    c
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// For every size up to 9 the product equals the fixed-size product bit for bit (at 6 and
+    /// above nalgebra's own dynamic product sums in another order).
+    #[test]
+    fn product_is_the_fixed_size_product() {
+        fn check<const N: usize>() {
+            let a = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 7 + j * 3) as f64).sin() / 3.0);
+            let b = SMatrix::<f64, N, N>::from_fn(|i, j| ((i * 5 + j * 11) as f64).cos() * 1.7);
+            let fixed = a * b;
+            let dynamic = product(&dmatrix(&a), &dmatrix(&b));
+            assert_eq!(dynamic.as_slice(), fixed.as_slice(), "{N}");
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<6>();
+        check::<7>();
+        check::<8>();
+        check::<9>();
+    }
+}
