@@ -8,7 +8,7 @@ mod types;
 
 pub use error::ModelError;
 pub use sensitivity::LinearSensitivity;
-pub use solve::{solve_accelerations, MASS_PIVOT_RATIO_MIN};
+pub use solve::{solve_accelerations, solve_accelerations_dyn, MASS_PIVOT_RATIO_MIN};
 pub use types::{Base, Energy, Linearization, OutputLinearization, Outputs};
 
 use nalgebra::{SMatrix, SVector};

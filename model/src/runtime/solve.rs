@@ -2,7 +2,10 @@
 //! factorization that rejects a mass matrix which is singular, not positive definite, or too
 //! ill-conditioned for its solution to carry any digits.
 
-use nalgebra::{Cholesky, SMatrix, SVector};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Cholesky, DMatrix, DVector, DefaultAllocator, Dim, OMatrix, OVector, SMatrix, SVector,
+};
 
 use super::ModelError;
 
@@ -35,6 +38,36 @@ pub fn solve_accelerations<const N: usize>(
     m: SMatrix<f64, N, N>,
     rest: SVector<f64, N>,
 ) -> Result<SVector<f64, N>, ModelError> {
+    solve_any(m, rest)
+}
+
+/// [`solve_accelerations`] for a model whose size is known at run time: the same rule, the
+/// same factorization, the same errors. `m` must be square and `rest` as long as it is
+/// (else [`ModelError::Invalid`]).
+pub fn solve_accelerations_dyn(
+    m: DMatrix<f64>,
+    rest: DVector<f64>,
+) -> Result<DVector<f64>, ModelError> {
+    if !m.is_square() || m.nrows() != rest.len() {
+        return Err(ModelError::Invalid(format!(
+            "a {}x{} mass matrix with a rest of length {}",
+            m.nrows(),
+            m.ncols(),
+            rest.len()
+        )));
+    }
+    solve_any(m, rest)
+}
+
+/// The solve on a fixed or a dynamic dimension `D`: one body, so that both sizes follow the
+/// one rule (and the fixed size computes exactly what it computed before).
+fn solve_any<D: Dim>(
+    m: OMatrix<f64, D, D>,
+    rest: OVector<f64, D>,
+) -> Result<OVector<f64, D>, ModelError>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
     let largest_diagonal = m.diagonal().max();
     if largest_diagonal.is_nan() || largest_diagonal <= 0.0 {
         return Err(ModelError::SingularMassMatrix);
@@ -63,6 +96,24 @@ mod tests {
     /// `diag(1, eps)`: its pivots are its diagonal, so the ratio is `eps`.
     fn diagonal(eps: f64) -> Matrix2<f64> {
         Matrix2::new(1.0, 0.0, 0.0, eps)
+    }
+
+    /// The dynamic solve is the fixed-size one, bit for bit, errors included.
+    #[test]
+    fn the_dynamic_solve_is_the_fixed_one() {
+        let m = nalgebra::Matrix3::new(4.0, 1.0, 0.5, 1.0, 3.0, 0.25, 0.5, 0.25, 2.0);
+        let rest = nalgebra::Vector3::new(-1.0, 0.3, 2.0);
+        let fixed = solve_accelerations(m, rest).unwrap();
+        let dynamic = solve_accelerations_dyn(
+            DMatrix::from_column_slice(3, 3, m.as_slice()),
+            DVector::from_column_slice(rest.as_slice()),
+        )
+        .unwrap();
+        assert_eq!(dynamic.as_slice(), fixed.as_slice());
+        let e = solve_accelerations_dyn(DMatrix::from_element(2, 2, 0.0), DVector::zeros(2));
+        assert_eq!(e, Err(ModelError::SingularMassMatrix));
+        let e = solve_accelerations_dyn(DMatrix::identity(2, 2), DVector::zeros(3));
+        assert!(matches!(e, Err(ModelError::Invalid(_))));
     }
 
     #[test]
