@@ -3,10 +3,10 @@
 
 use std::fmt;
 
-use nalgebra::SVector;
+use nalgebra::{DVector, SVector};
 
-use crate::analysis::dense;
-use crate::{Base, Model, ModelError, ParameterSet};
+use crate::dynamic::{DynBase, DynModel, GeneratedWithoutSensitivities};
+use crate::{Model, ModelError, ParameterSet};
 
 /// A static equilibrium found by Newton's method.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -84,34 +84,77 @@ where
     M: Model<N, C, K>,
 {
     p.validate().map_err(EquilibriumError::Model)?;
+    let mut values = vec![0.0; M::Parameters::NAMES.len()];
+    p.write_values(&mut values);
+    let model = GeneratedWithoutSensitivities::<M, N, C, K>::new();
+    let e = static_equilibrium_dyn(&model, &values, start.as_slice())?;
+    Ok(Equilibrium {
+        q: SVector::<f64, N>::from_column_slice(e.q.as_slice()),
+        iterations: e.iterations,
+        residual_norm: e.residual_norm,
+    })
+}
+
+/// [`Equilibrium`] of a model whose size is known at run time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynEquilibrium {
+    /// The equilibrium configuration.
+    pub q: DVector<f64>,
+    /// Newton iterations used.
+    pub iterations: usize,
+    /// Norm of the static residual at `q`.
+    pub residual_norm: f64,
+}
+
+/// [`static_equilibrium`] of any [`DynModel`]: parameters in declaration order, the start one
+/// value per coordinate.
+pub fn static_equilibrium_dyn(
+    model: &dyn DynModel,
+    p: &[f64],
+    start: &[f64],
+) -> Result<DynEquilibrium, EquilibriumError> {
+    model.validate(p).map_err(EquilibriumError::Model)?;
+    let n = model.dof();
+    if start.len() != n {
+        return Err(EquilibriumError::Model(ModelError::Invalid(format!(
+            "the start has {} values, the model has {n} coordinates",
+            start.len()
+        ))));
+    }
     if let Some(index) = start.iter().position(|v| !v.is_finite()) {
         return Err(EquilibriumError::NonFiniteStart { index });
     }
-    let zero = SVector::<f64, N>::zeros();
-    let rest = Base::<C>::at_rest();
-    let residual = |q: &SVector<f64, N>| M::residual(p, q, &zero, &zero, &rest);
-    let mut q = start;
-    let mut r = residual(&q);
+    let zero = vec![0.0; n];
+    let rest = DynBase::at_rest(model.channel_count());
+    let residual = |q: &DVector<f64>| {
+        model
+            .residual(p, q.as_slice(), &zero, &zero, &rest)
+            .map_err(EquilibriumError::Model)
+    };
+    let mut q = DVector::from_column_slice(start);
+    let mut r = residual(&q)?;
     let scale = 1.0 + r.norm();
     for it in 0..100 {
         let norm = r.norm();
         if norm <= 1e-12 * scale {
-            return Ok(Equilibrium {
+            return Ok(DynEquilibrium {
                 q,
                 iterations: it,
                 residual_norm: norm,
             });
         }
-        let k0 = dense::dmatrix(&M::linearize(p, &q).k0);
+        let k0 = model
+            .linearize(p, q.as_slice())
+            .map_err(EquilibriumError::Model)?
+            .k0;
         let step = k0
             .lu()
-            .solve(&dense::dvector(&(-r)))
-            .and_then(|s| dense::svector::<N>(&s))
+            .solve(&(-&r))
             .ok_or(EquilibriumError::SingularStiffness)?;
         let mut t = 1.0;
         loop {
-            let trial = q + step * t;
-            let rt = residual(&trial);
+            let trial = &q + &step * t;
+            let rt = residual(&trial)?;
             if rt.norm() < norm || t < 1e-6 {
                 q = trial;
                 r = rt;

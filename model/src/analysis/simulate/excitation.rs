@@ -8,6 +8,7 @@ use crate::analysis::readable::readable;
 
 use super::{Record, SimulationError};
 use crate::analysis::csv::CsvError;
+use crate::dynamic::DynBase;
 use crate::Base;
 
 /// Why a base-motion channel is rejected.
@@ -320,11 +321,7 @@ impl<const C: usize> BaseMotion<C> {
 
     /// Checks every channel ([`Channel::validate`]).
     pub fn validate(&self) -> Result<(), SimulationError> {
-        for (channel, c) in self.channels.iter().enumerate() {
-            c.validate()
-                .map_err(|error| SimulationError::InvalidBase { channel, error })?;
-        }
-        Ok(())
+        validate_channels(&self.channels)
     }
 
     /// The base's time, position, velocity and acceleration at time `t`.
@@ -333,21 +330,78 @@ impl<const C: usize> BaseMotion<C> {
             time: t,
             ..Base::at_rest()
         };
-        for (i, c) in self.channels.iter().enumerate() {
-            let (x, v, a) = c.at(t);
-            b.position[i] = x;
-            b.velocity[i] = v;
-            b.acceleration[i] = a;
-        }
+        fill(&self.channels, t, &mut b.position, &mut b.velocity, &mut b.acceleration);
         b
     }
 
     pub(super) fn step_limit(&self) -> f64 {
-        self.channels
-            .iter()
-            .map(Channel::step_limit)
-            .fold(f64::INFINITY, f64::min)
+        step_limit(&self.channels)
     }
+}
+
+/// [`BaseMotion`] with as many channels as a model of run-time size has.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct DynBaseMotion {
+    /// The channels, one per excitation channel of the model, in its order.
+    pub channels: Vec<Channel>,
+}
+
+impl DynBaseMotion {
+    /// `channels` channels, every one at rest.
+    pub fn at_rest(channels: usize) -> Self {
+        DynBaseMotion {
+            channels: vec![Channel::Zero; channels],
+        }
+    }
+
+    /// Checks every channel ([`Channel::validate`]).
+    pub fn validate(&self) -> Result<(), SimulationError> {
+        validate_channels(&self.channels)
+    }
+
+    /// The base's time, position, velocity and acceleration at time `t`.
+    pub fn at(&self, t: f64) -> DynBase {
+        let mut b = DynBase::at_rest(self.channels.len());
+        b.time = t;
+        fill(&self.channels, t, &mut b.position, &mut b.velocity, &mut b.acceleration);
+        b
+    }
+
+    pub(super) fn step_limit(&self) -> f64 {
+        step_limit(&self.channels)
+    }
+}
+
+impl<const C: usize> From<BaseMotion<C>> for DynBaseMotion {
+    fn from(b: BaseMotion<C>) -> Self {
+        DynBaseMotion {
+            channels: b.channels.into(),
+        }
+    }
+}
+
+fn validate_channels(channels: &[Channel]) -> Result<(), SimulationError> {
+    for (channel, c) in channels.iter().enumerate() {
+        c.validate()
+            .map_err(|error| SimulationError::InvalidBase { channel, error })?;
+    }
+    Ok(())
+}
+
+fn fill(channels: &[Channel], t: f64, position: &mut [f64], velocity: &mut [f64], acceleration: &mut [f64]) {
+    for (i, c) in channels.iter().enumerate() {
+        let (x, v, a) = c.at(t);
+        position[i] = x;
+        velocity[i] = v;
+        acceleration[i] = a;
+    }
+}
+
+fn step_limit(channels: &[Channel]) -> f64 {
+    channels
+        .iter()
+        .map(Channel::step_limit)
+        .fold(f64::INFINITY, f64::min)
 }
 
 #[cfg(test)]

@@ -1,16 +1,18 @@
-//! The integration: the state `(q, q')` with the accelerations of [`Model::accelerations`],
-//! Dopri5 with dense output, and the trajectory sampled from it on the output grid.
+//! The integration: the state `(q, q')` with the accelerations of [`Model::accelerations`]
+//! (or [`DynModel::accelerations`]), Dopri5 with dense output, and the trajectory sampled from
+//! it on the output grid. One driver serves both: a [`Plant`] is what it integrates, the
+//! fixed-size model (its state on the stack) or a model whose size is known at run time.
 
 use std::cell::Cell;
-use std::marker::PhantomData;
 
 use nalgebra::allocator::Allocator;
-use nalgebra::{Const, DefaultAllocator, Dim, Dyn, OVector, SVector, U1};
+use nalgebra::{Const, DVector, DefaultAllocator, Dim, Dyn, OVector, SVector, U1};
 use ode_solvers::continuous_output_model::ContinuousOutputModel;
 use ode_solvers::dop_shared::{IntegrationError, Stats};
 use ode_solvers::{Dopri5, OutputType, System};
 
-use super::{BaseMotion, SimulationError, SimulationOptions};
+use super::{BaseMotion, DynBaseMotion, SimulationError, SimulationOptions};
+use crate::dynamic::{DynModel, DynOutputs};
 use crate::{Energy, Model, ModelError, Outputs, ParameterSet};
 
 /// Work done by the integrator.
@@ -45,63 +47,215 @@ pub struct Trajectory<const N: usize, const K: usize> {
     pub stats: SolverStats,
 }
 
-impl<const N: usize, const K: usize> Trajectory<N, K> {
-    /// An empty trajectory with room for `samples` samples.
-    fn with_capacity(samples: usize, stats: SolverStats) -> Self {
-        Trajectory {
-            time: Vec::with_capacity(samples),
-            q: Vec::with_capacity(samples),
-            qd: Vec::with_capacity(samples),
-            qdd: Vec::with_capacity(samples),
-            energy: Vec::with_capacity(samples),
-            outputs: Vec::with_capacity(samples),
-            stats,
-        }
-    }
-
-    /// Number of samples.
-    pub fn len(&self) -> usize {
-        self.time.len()
-    }
-
-    /// Whether there are no samples.
-    pub fn is_empty(&self) -> bool {
-        self.time.is_empty()
-    }
-
-    /// Total mechanical energy `T + V` at each sample.
-    pub fn total_energy(&self) -> Vec<f64> {
-        self.energy
-            .iter()
-            .map(|e| e.kinetic + e.potential)
-            .collect()
-    }
+/// [`Trajectory`] of a model whose sizes are known at run time.
+#[derive(Debug, Clone, PartialEq)]
+pub struct DynTrajectory {
+    /// Output times `i * output_step` (s).
+    pub time: Vec<f64>,
+    /// Coordinates.
+    pub q: Vec<DVector<f64>>,
+    /// Coordinate rates.
+    pub qd: Vec<DVector<f64>>,
+    /// Coordinate accelerations.
+    pub qdd: Vec<DVector<f64>>,
+    /// Energies.
+    pub energy: Vec<Energy>,
+    /// The named outputs with their first two time derivatives.
+    pub outputs: Vec<DynOutputs>,
+    /// Integrator statistics.
+    pub stats: SolverStats,
 }
 
-/// The right-hand side `(q, q')' = (q', q'')`. `System::system` cannot fail, so the first
-/// model error is kept here, later evaluations return zero derivatives without calling the
-/// model, and `solout` stops the integration after the current step.
-struct Rhs<'a, M, const N: usize, const C: usize, const K: usize>
+/// One output sample of a plant: `q`, `q'`, `q''`, the energies and the outputs.
+type Sample<V, O> = (V, V, V, Energy, O);
+
+macro_rules! trajectory_methods {
+    () => {
+        /// Number of samples.
+        pub fn len(&self) -> usize {
+            self.time.len()
+        }
+
+        /// Whether there are no samples.
+        pub fn is_empty(&self) -> bool {
+            self.time.is_empty()
+        }
+
+        /// Total mechanical energy `T + V` at each sample.
+        pub fn total_energy(&self) -> Vec<f64> {
+            self.energy
+                .iter()
+                .map(|e| e.kinetic + e.potential)
+                .collect()
+        }
+
+        fn from_samples<S>(samples: S, capacity: usize, stats: SolverStats) -> Self
+        where
+            S: IntoIterator<Item = (f64, Sample<Self::Vector, Self::Outputs>)>,
+        {
+            let mut t = Self {
+                time: Vec::with_capacity(capacity),
+                q: Vec::with_capacity(capacity),
+                qd: Vec::with_capacity(capacity),
+                qdd: Vec::with_capacity(capacity),
+                energy: Vec::with_capacity(capacity),
+                outputs: Vec::with_capacity(capacity),
+                stats,
+            };
+            for (time, (q, qd, qdd, energy, outputs)) in samples {
+                t.time.push(time);
+                t.q.push(q);
+                t.qd.push(qd);
+                t.qdd.push(qdd);
+                t.energy.push(energy);
+                t.outputs.push(outputs);
+            }
+            t
+        }
+    };
+}
+
+/// The element types of a trajectory (for the one sample-collecting constructor).
+trait TrajectoryTypes {
+    type Vector;
+    type Outputs;
+}
+
+impl<const N: usize, const K: usize> TrajectoryTypes for Trajectory<N, K> {
+    type Vector = SVector<f64, N>;
+    type Outputs = Outputs<K>;
+}
+
+impl TrajectoryTypes for DynTrajectory {
+    type Vector = DVector<f64>;
+    type Outputs = DynOutputs;
+}
+
+impl<const N: usize, const K: usize> Trajectory<N, K> {
+    trajectory_methods!();
+}
+
+impl DynTrajectory {
+    trajectory_methods!();
+}
+
+/// What the integrator drives: the right-hand side `(q, q')' = (q', q'')` and what is kept at
+/// each output time.
+trait Plant {
+    /// What one output sample holds.
+    type Sample;
+    /// Number of coordinates `n` (the state has `2 n`).
+    fn dof(&self) -> usize;
+    /// The largest step the base motion allows ([`BaseMotion::step_limit`]).
+    fn step_limit(&self) -> f64;
+    /// `dy = (q', q'')` at time `t` and state `y = (q, q')`.
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError>;
+    /// The sample at time `t` and state `y`.
+    fn sample(&self, t: f64, y: &[f64]) -> Result<Self::Sample, ModelError>;
+}
+
+/// A generated model with its parameters and base motion: the state on the stack.
+struct FixedPlant<'a, M: Model<N, C, K>, const N: usize, const C: usize, const K: usize> {
+    p: &'a M::Parameters,
+    base: &'a BaseMotion<C>,
+}
+
+impl<M, const N: usize, const C: usize, const K: usize> Plant for FixedPlant<'_, M, N, C, K>
 where
     M: Model<N, C, K>,
 {
-    p: &'a M::Parameters,
-    base: &'a BaseMotion<C>,
+    type Sample = Sample<SVector<f64, N>, Outputs<K>>;
+
+    fn dof(&self) -> usize {
+        N
+    }
+
+    fn step_limit(&self) -> f64 {
+        self.base.step_limit()
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
+        let q = SVector::<f64, N>::from(std::array::from_fn(|i| y[i]));
+        let qd = SVector::<f64, N>::from(std::array::from_fn(|i| y[N + i]));
+        let a = M::accelerations(self.p, &q, &qd, &self.base.at(t))?;
+        for i in 0..N {
+            dy[i] = qd[i];
+            dy[N + i] = a[i];
+        }
+        Ok(())
+    }
+
+    fn sample(&self, t: f64, y: &[f64]) -> Result<Self::Sample, ModelError> {
+        let q = SVector::<f64, N>::from(std::array::from_fn(|j| y[j]));
+        let qd = SVector::<f64, N>::from(std::array::from_fn(|j| y[N + j]));
+        let b = self.base.at(t);
+        let qdd = M::accelerations(self.p, &q, &qd, &b)?;
+        let energy = M::energy(self.p, &q, &qd, &b);
+        let outputs = M::outputs(self.p, &q, &qd, &qdd, &b);
+        Ok((q, qd, qdd, energy, outputs))
+    }
+}
+
+/// A model of run-time size with its parameters and base motion.
+struct DynPlant<'a> {
+    model: &'a dyn DynModel,
+    p: &'a [f64],
+    base: &'a DynBaseMotion,
+}
+
+impl Plant for DynPlant<'_> {
+    type Sample = Sample<DVector<f64>, DynOutputs>;
+
+    fn dof(&self) -> usize {
+        self.model.dof()
+    }
+
+    fn step_limit(&self) -> f64 {
+        self.base.step_limit()
+    }
+
+    fn rhs(&self, t: f64, y: &[f64], dy: &mut [f64]) -> Result<(), ModelError> {
+        let n = self.dof();
+        let (q, qd) = y.split_at(n);
+        let a = self.model.accelerations(self.p, q, qd, &self.base.at(t))?;
+        dy[..n].copy_from_slice(qd);
+        dy[n..].copy_from_slice(a.as_slice());
+        Ok(())
+    }
+
+    fn sample(&self, t: f64, y: &[f64]) -> Result<Self::Sample, ModelError> {
+        let n = self.dof();
+        let (q, qd) = y.split_at(n);
+        let b = self.base.at(t);
+        let qdd = self.model.accelerations(self.p, q, qd, &b)?;
+        let energy = self.model.energy(self.p, q, qd, &b)?;
+        let outputs = self.model.outputs(self.p, q, qd, qdd.as_slice(), &b)?;
+        Ok((
+            DVector::from_column_slice(q),
+            DVector::from_column_slice(qd),
+            qdd,
+            energy,
+            outputs,
+        ))
+    }
+}
+
+/// The right-hand side of a plant for Dopri5. `System::system` cannot fail, so the first
+/// model error is kept here, later evaluations return zero derivatives without calling the
+/// model, and `solout` stops the integration after the current step.
+struct Rhs<'a, S: Plant> {
+    plant: &'a S,
     failed: Cell<bool>,
     error: Cell<Option<(f64, ModelError)>>,
     evaluations: Cell<u64>,
-    _model: PhantomData<fn() -> M>,
 }
 
 /// `ode_solvers` owns its system; a reference lets us read the error and counters back.
-struct RhsRef<'r, 'a, M, const N: usize, const C: usize, const K: usize>(&'r Rhs<'a, M, N, C, K>)
-where
-    M: Model<N, C, K>;
+struct RhsRef<'r, 'a, S: Plant>(&'r Rhs<'a, S>);
 
-impl<M, D, const N: usize, const C: usize, const K: usize> System<f64, OVector<f64, D>>
-    for RhsRef<'_, '_, M, N, C, K>
+impl<S, D> System<f64, OVector<f64, D>> for RhsRef<'_, '_, S>
 where
-    M: Model<N, C, K>,
+    S: Plant,
     D: Dim,
     DefaultAllocator: Allocator<D>,
 {
@@ -112,26 +266,34 @@ where
             dy.fill(0.0);
             return;
         }
-        let q = SVector::<f64, N>::from(std::array::from_fn(|i| y[i]));
-        let qd = SVector::<f64, N>::from(std::array::from_fn(|i| y[N + i]));
-        match M::accelerations(rhs.p, &q, &qd, &rhs.base.at(t)) {
-            Ok(a) => {
-                for i in 0..N {
-                    dy[i] = qd[i];
-                    dy[N + i] = a[i];
-                }
-            }
-            Err(e) => {
-                rhs.failed.set(true);
-                rhs.error.set(Some((t, e)));
-                dy.fill(0.0);
-            }
+        if let Err(e) = rhs.plant.rhs(t, y.as_slice(), dy.as_mut_slice()) {
+            rhs.failed.set(true);
+            rhs.error.set(Some((t, e)));
+            dy.fill(0.0);
         }
     }
 
     fn solout(&mut self, _t: f64, _y: &OVector<f64, D>, _dy: &OVector<f64, D>) -> bool {
         self.0.failed.get()
     }
+}
+
+/// The checks of every simulation before it starts: the options, the base motion's
+/// validation and the initial state.
+fn check_start(
+    opts: &SimulationOptions,
+    base_ok: Result<(), SimulationError>,
+    q0: &[f64],
+    qd0: &[f64],
+) -> Result<(), SimulationError> {
+    opts.validate()?;
+    base_ok?;
+    for (what, v) in [("q0", q0), ("qd0", qd0)] {
+        if let Some(index) = v.iter().position(|x| !x.is_finite()) {
+            return Err(SimulationError::NonFiniteInitialState { what, index });
+        }
+    }
+    Ok(())
 }
 
 /// Simulates the nonlinear equations of motion of `M` from `(q0, qd0)` at `t = 0` under the
@@ -152,92 +314,107 @@ where
     M: Model<N, C, K>,
 {
     p.validate().map_err(SimulationError::InvalidParameters)?;
-    opts.validate()?;
-    base.validate()?;
-    for (what, v) in [("q0", &q0), ("qd0", &qd0)] {
-        if let Some(index) = v.iter().position(|x| !x.is_finite()) {
-            return Err(SimulationError::NonFiniteInitialState { what, index });
-        }
-    }
+    check_start(opts, base.validate(), q0.as_slice(), qd0.as_slice())?;
+    let plant = FixedPlant::<M, N, C, K> { p, base };
+    let y0: Vec<f64> = q0.iter().chain(qd0.iter()).copied().collect();
     // A stack-allocated state for the common sizes (no allocation per vector operation
     // inside Dopri5), a heap one beyond.
     macro_rules! fixed {
         ($($n:literal => $s:literal),*) => {
             match N {
-                $($n => integrate::<M, Const<$s>, N, C, K>(Const::<$s>, p, &q0, &qd0, base, opts),)*
-                _ => integrate::<M, Dyn, N, C, K>(Dyn(2 * N), p, &q0, &qd0, base, opts),
+                $($n => integrate(Const::<$s>, &plant, &y0, opts),)*
+                _ => integrate(Dyn(2 * N), &plant, &y0, opts),
             }
         };
     }
-    fixed!(1 => 2, 2 => 4, 3 => 6, 4 => 8, 5 => 10, 6 => 12, 7 => 14, 8 => 16)
+    let (samples, stats) = fixed!(1 => 2, 2 => 4, 3 => 6, 4 => 8, 5 => 10, 6 => 12, 7 => 14, 8 => 16)?;
+    let count = samples.len();
+    Ok(Trajectory::from_samples(samples, count, stats))
 }
 
-impl<'a, M, const N: usize, const C: usize, const K: usize> Rhs<'a, M, N, C, K>
-where
-    M: Model<N, C, K>,
-{
-    fn new(p: &'a M::Parameters, base: &'a BaseMotion<C>) -> Self {
-        Rhs {
-            p,
-            base,
-            failed: Cell::new(false),
-            error: Cell::new(None),
-            evaluations: Cell::new(0),
-            _model: PhantomData,
+/// [`simulate`] for a model whose size is known at run time: parameters `p` in declaration
+/// order, the initial state `(q0, qd0)`, one channel of `base` per excitation channel.
+pub fn simulate_dyn(
+    model: &dyn DynModel,
+    p: &[f64],
+    q0: &[f64],
+    qd0: &[f64],
+    base: &DynBaseMotion,
+    opts: &SimulationOptions,
+) -> Result<DynTrajectory, SimulationError> {
+    model.validate(p).map_err(SimulationError::InvalidParameters)?;
+    let n = model.dof();
+    for (what, v) in [("q0", q0), ("qd0", qd0)] {
+        if v.len() != n {
+            return Err(SimulationError::Model {
+                time: 0.0,
+                error: ModelError::Invalid(format!(
+                    "{what}: {} values given, the model has {n} coordinates",
+                    v.len()
+                )),
+            });
         }
     }
+    if base.channels.len() != model.channel_count() {
+        return Err(SimulationError::Model {
+            time: 0.0,
+            error: ModelError::Invalid(format!(
+                "base motion: {} channels given, the model has {}",
+                base.channels.len(),
+                model.channel_count()
+            )),
+        });
+    }
+    check_start(opts, base.validate(), q0, qd0)?;
+    let plant = DynPlant { model, p, base };
+    let y0: Vec<f64> = q0.iter().chain(qd0).copied().collect();
+    let (samples, stats) = integrate(Dyn(2 * n), &plant, &y0, opts)?;
+    let count = samples.len();
+    Ok(DynTrajectory::from_samples(samples, count, stats))
 }
 
-/// Integrates on the state dimension `dim` (`2 N`, stack-allocated for `Const`) and samples the
-/// dense output on the grid `i * output_step`.
-fn integrate<M, D, const N: usize, const C: usize, const K: usize>(
+/// Integrates `plant` from `y0` on the state dimension `dim` (`2 n`, stack-allocated for
+/// `Const`) and samples the dense output on the grid `i * output_step`.
+#[allow(clippy::type_complexity)]
+fn integrate<S, D>(
     dim: D,
-    p: &M::Parameters,
-    q0: &SVector<f64, N>,
-    qd0: &SVector<f64, N>,
-    base: &BaseMotion<C>,
+    plant: &S,
+    y0: &[f64],
     opts: &SimulationOptions,
-) -> Result<Trajectory<N, K>, SimulationError>
+) -> Result<(Vec<(f64, S::Sample)>, SolverStats), SimulationError>
 where
-    M: Model<N, C, K>,
+    S: Plant,
     D: Dim,
     DefaultAllocator: Allocator<D>,
 {
-    debug_assert_eq!(dim.value(), 2 * N);
+    debug_assert_eq!(dim.value(), 2 * plant.dof());
     let samples = opts.samples();
     let t_last = (samples - 1) as f64 * opts.output_step;
-    let rhs = Rhs::<M, N, C, K>::new(p, base);
-    let y0 =
-        OVector::<f64, D>::from_fn_generic(dim, U1, |i, _| if i < N { q0[i] } else { qd0[i - N] });
+    let rhs = Rhs {
+        plant,
+        failed: Cell::new(false),
+        error: Cell::new(None),
+        evaluations: Cell::new(0),
+    };
+    let y0 = OVector::<f64, D>::from_fn_generic(dim, U1, |i, _| y0[i]);
     let mut dense = ContinuousOutputModel::<f64, OVector<f64, D>>::new();
-    let result = run_dopri5(
-        &rhs,
-        y0,
-        t_last,
-        step_limit(base, opts, t_last),
-        opts,
-        &mut dense,
-    );
+    let h_max = plant
+        .step_limit()
+        .min(opts.max_step.unwrap_or(f64::INFINITY))
+        .min(t_last);
+    let result = run_dopri5(&rhs, y0, t_last, h_max, opts, &mut dense);
     // A model error comes first: whatever the integrator made of the zero derivatives that
     // followed it is meaningless.
     if let Some((time, error)) = rhs.error.take() {
         return Err(SimulationError::Model { time, error });
     }
     let stats = solver_stats(result?, rhs.evaluations.get())?;
-    sample_dense_output::<M, D, N, C, K>(&dense, p, base, opts, stats)
-}
-
-/// The largest step: the base motion's limit ([`BaseMotion::step_limit`]), the user's
-/// `max_step` and the span itself.
-fn step_limit<const C: usize>(base: &BaseMotion<C>, opts: &SimulationOptions, t_last: f64) -> f64 {
-    base.step_limit()
-        .min(opts.max_step.unwrap_or(f64::INFINITY))
-        .min(t_last)
+    Ok((sample_dense_output(&dense, plant, opts)?, stats))
 }
 
 /// Runs Dopri5 from `y0` at `t = 0` to `t_last` with continuous output into `dense`.
-fn run_dopri5<M, D, const N: usize, const C: usize, const K: usize>(
-    rhs: &Rhs<'_, M, N, C, K>,
+fn run_dopri5<S, D>(
+    rhs: &Rhs<'_, S>,
     y0: OVector<f64, D>,
     t_last: f64,
     h_max: f64,
@@ -245,7 +422,7 @@ fn run_dopri5<M, D, const N: usize, const C: usize, const K: usize>(
     dense: &mut ContinuousOutputModel<f64, OVector<f64, D>>,
 ) -> Result<Stats, SimulationError>
 where
-    M: Model<N, C, K>,
+    S: Plant,
     D: Dim,
     DefaultAllocator: Allocator<D>,
 {
@@ -299,39 +476,30 @@ fn solver_stats(s: Stats, rhs_evaluations: u64) -> Result<SolverStats, Simulatio
 /// Samples the dense output on the exact grid `i * output_step` (the last step may end an ulp
 /// short of the last output time, hence the clamp), with `q''`, energies and outputs from the
 /// model at each sample.
-fn sample_dense_output<M, D, const N: usize, const C: usize, const K: usize>(
+fn sample_dense_output<S, D>(
     dense: &ContinuousOutputModel<f64, OVector<f64, D>>,
-    p: &M::Parameters,
-    base: &BaseMotion<C>,
+    plant: &S,
     opts: &SimulationOptions,
-    stats: SolverStats,
-) -> Result<Trajectory<N, K>, SimulationError>
+) -> Result<Vec<(f64, S::Sample)>, SimulationError>
 where
-    M: Model<N, C, K>,
+    S: Plant,
     D: Dim,
     DefaultAllocator: Allocator<D>,
 {
     let samples = opts.samples();
     let (_, t_hi) = dense.bounds();
-    let mut traj = Trajectory::with_capacity(samples, stats);
+    let mut out = Vec::with_capacity(samples);
     for i in 0..samples {
         let t = i as f64 * opts.output_step;
         let y = dense
             .evaluate(t.min(t_hi))
             .ok_or(SimulationError::IncompleteOutput { time: t })?;
-        let q = SVector::<f64, N>::from(std::array::from_fn(|j| y[j]));
-        let qd = SVector::<f64, N>::from(std::array::from_fn(|j| y[N + j]));
-        let b = base.at(t);
-        let qdd = M::accelerations(p, &q, &qd, &b)
+        let sample = plant
+            .sample(t, y.as_slice())
             .map_err(|error| SimulationError::Model { time: t, error })?;
-        traj.energy.push(M::energy(p, &q, &qd, &b));
-        traj.outputs.push(M::outputs(p, &q, &qd, &qdd, &b));
-        traj.time.push(t);
-        traj.q.push(q);
-        traj.qd.push(qd);
-        traj.qdd.push(qdd);
+        out.push((t, sample));
     }
-    Ok(traj)
+    Ok(out)
 }
 
 #[cfg(test)]

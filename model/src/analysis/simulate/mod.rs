@@ -41,8 +41,8 @@ mod options;
 mod record;
 
 pub use error::SimulationError;
-pub use excitation::{BaseMotion, Channel, ChannelError};
-pub use integration::{simulate, SolverStats, Trajectory};
+pub use excitation::{BaseMotion, Channel, ChannelError, DynBaseMotion};
+pub use integration::{simulate, simulate_dyn, DynTrajectory, SolverStats, Trajectory};
 pub use options::{SimulationOptions, MAX_SAMPLES};
 pub use record::Record;
 

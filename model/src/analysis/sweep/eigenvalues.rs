@@ -15,30 +15,44 @@ const MAX_SWEEPS: usize = 60;
 /// The eigenvalues of the symmetric matrix `a` (only its upper triangle and diagonal are
 /// read), ascending.
 pub fn symmetric_eigenvalues<const N: usize>(mut a: [[f64; N]; N]) -> [f64; N] {
-    for i in 0..N {
+    let mut d = [0.0; N];
+    symmetric_eigenvalues_in_place(a.as_flattened_mut(), &mut d);
+    d
+}
+
+/// [`symmetric_eigenvalues`] of the `n x n` row-major matrix `a` (overwritten), into `out`
+/// (`n` values, ascending); `n` is `out.len()`. Nothing is allocated. A slice `a` of another
+/// length than `n * n` leaves `out` NaN.
+pub fn symmetric_eigenvalues_in_place(a: &mut [f64], out: &mut [f64]) {
+    let n = out.len();
+    if a.len() != n * n {
+        out.fill(f64::NAN);
+        return;
+    }
+    for i in 0..n {
         for j in 0..i {
-            a[i][j] = a[j][i];
+            a[i * n + j] = a[j * n + i];
         }
     }
-    let norm2: f64 = a.iter().flatten().map(|v| v * v).sum();
+    let norm2: f64 = a.iter().map(|v| v * v).sum();
     let tolerance = (f64::EPSILON * f64::EPSILON) * norm2;
     for _ in 0..MAX_SWEEPS {
         let mut off = 0.0;
-        for p in 0..N {
-            for q in p + 1..N {
-                off += a[p][q] * a[p][q];
+        for p in 0..n {
+            for q in p + 1..n {
+                off += a[p * n + q] * a[p * n + q];
             }
         }
         if off <= tolerance || !off.is_finite() {
             break;
         }
-        for p in 0..N {
-            for q in p + 1..N {
-                let apq = a[p][q];
+        for p in 0..n {
+            for q in p + 1..n {
+                let apq = a[p * n + q];
                 if apq == 0.0 {
                     continue;
                 }
-                let theta = (a[q][q] - a[p][p]) / (2.0 * apq);
+                let theta = (a[q * n + q] - a[p * n + p]) / (2.0 * apq);
                 let t = if theta.abs() > 1e150 {
                     0.5 / theta
                 } else {
@@ -46,30 +60,28 @@ pub fn symmetric_eigenvalues<const N: usize>(mut a: [[f64; N]; N]) -> [f64; N] {
                 };
                 let c = 1.0 / (t * t + 1.0).sqrt();
                 let s = t * c;
-                a[p][p] -= t * apq;
-                a[q][q] += t * apq;
-                a[p][q] = 0.0;
-                a[q][p] = 0.0;
-                for r in 0..N {
+                a[p * n + p] -= t * apq;
+                a[q * n + q] += t * apq;
+                a[p * n + q] = 0.0;
+                a[q * n + p] = 0.0;
+                for r in 0..n {
                     if r != p && r != q {
-                        let (arp, arq) = (a[r][p], a[r][q]);
+                        let (arp, arq) = (a[r * n + p], a[r * n + q]);
                         let rp = c * arp - s * arq;
                         let rq = s * arp + c * arq;
-                        a[r][p] = rp;
-                        a[p][r] = rp;
-                        a[r][q] = rq;
-                        a[q][r] = rq;
+                        a[r * n + p] = rp;
+                        a[p * n + r] = rp;
+                        a[r * n + q] = rq;
+                        a[q * n + r] = rq;
                     }
                 }
             }
         }
     }
-    let mut d = [0.0; N];
-    for (i, v) in d.iter_mut().enumerate() {
-        *v = a[i][i];
+    for (i, v) in out.iter_mut().enumerate() {
+        *v = a[i * n + i];
     }
-    d.sort_by(f64::total_cmp);
-    d
+    out.sort_by(f64::total_cmp);
 }
 
 #[cfg(test)]

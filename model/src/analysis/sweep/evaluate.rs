@@ -20,13 +20,15 @@
 //! rad/(m/s^2), or of an output's transmissibility, (m/s^2)/(m/s^2), from
 //! [`crate::analysis::frf::frequency_response`] with the damping of a [`Damping`] choice.
 
-use nalgebra::SVector;
+use nalgebra::allocator::Allocator;
+use nalgebra::{DefaultAllocator, Dim, OMatrix, SVector};
 
-use super::eigenvalues::symmetric_eigenvalues;
+use super::eigenvalues::symmetric_eigenvalues_in_place;
 use super::outcome::{Failure, FailureReason};
-use crate::analysis::frf::{frequency_response, Response};
-use crate::analysis::modal::{damping_matrix, Damping};
+use crate::analysis::frf::{frequency_response, frequency_response_dyn, Response};
+use crate::analysis::modal::{damping_matrix, damping_matrix_dyn, Damping};
 use crate::analysis::readable::readable;
+use crate::dynamic::DynModel;
 use crate::{Model, ParameterSet};
 
 /// The response curves a sample computes.
@@ -48,6 +50,7 @@ pub fn stability_margin_hz(lambda_min: f64) -> f64 {
 /// Evaluates model `M` with parameters `p` about `q0` into `row` (the natural frequencies,
 /// the margin, then `response`'s curves with `damping`). `row` must hold
 /// `N + 1 + curves * grid` numbers. On failure the margin is set when it was computed.
+/// Allocation-free without response curves (the hot loop of a Monte Carlo of modes).
 pub fn evaluate_sample<M, const N: usize, const C: usize, const K: usize>(
     p: &M::Parameters,
     q0: &SVector<f64, N>,
@@ -59,21 +62,110 @@ where
 {
     p.validate()
         .map_err(|e| Failure::new(FailureReason::NonPhysical, e))?;
-    if !q0.iter().all(|v| v.is_finite()) {
-        return Err(Failure::new(
+    check_operating_point(q0.as_slice())?;
+    let lin = M::linearize(p, q0);
+    let mut a = [[0.0; N]; N];
+    modes_into(&lin.m0, &lin.k0, a.as_flattened_mut(), row)?;
+    let Some((request, damping)) = response else {
+        return Ok(());
+    };
+    let failed = |e: crate::analysis::AnalysisError| Failure::new(FailureReason::AnalysisFailed, e);
+    let c = damping_matrix(&lin.m0, &lin.c0, &lin.k0, damping).map_err(failed)?;
+    let frf = frequency_response(&lin, &c, &request.grid_hz).map_err(failed)?;
+    let t = needs_outputs(request).then(|| frf.transmissibility(&M::linearize_outputs(p, q0)));
+    fill_curves(request, N, row, |curve, k| match (curve, &t) {
+        (Response::Coordinate { coordinate, channel }, _) => frf.h[k][(coordinate, channel)].norm(),
+        (Response::Transmissibility { output, channel }, Some(t)) => t[k][(output, channel)].norm(),
+        (Response::Transmissibility { .. }, None) => f64::NAN,
+    });
+    Ok(())
+}
+
+/// [`evaluate_sample`] of any [`DynModel`]: parameters in declaration order, `q0` one value
+/// per coordinate, `row` of `n + 1 + curves * grid` numbers. A curve naming a coordinate,
+/// output or channel the model does not have is NaN.
+pub fn evaluate_sample_dyn(
+    model: &dyn DynModel,
+    p: &[f64],
+    q0: &[f64],
+    response: Option<(&ResponseRequest, Damping)>,
+    row: &mut [f64],
+) -> Result<(), Failure> {
+    model
+        .validate(p)
+        .map_err(|e| Failure::new(FailureReason::NonPhysical, e))?;
+    check_operating_point(q0)?;
+    let n = model.dof();
+    let lin = model
+        .linearize(p, q0)
+        .map_err(|e| Failure::new(FailureReason::NonPhysical, e))?;
+    let mut a = vec![0.0; n * n];
+    modes_into(&lin.m0, &lin.k0, &mut a, row)?;
+    let Some((request, damping)) = response else {
+        return Ok(());
+    };
+    let failed = |e: crate::analysis::AnalysisError| Failure::new(FailureReason::AnalysisFailed, e);
+    let c = damping_matrix_dyn(&lin.m0, &lin.c0, &lin.k0, damping).map_err(failed)?;
+    let frf = frequency_response_dyn(&lin, &c, &request.grid_hz).map_err(failed)?;
+    let t = if needs_outputs(request) {
+        let out = model
+            .linearize_outputs(p, q0)
+            .map_err(|e| Failure::new(FailureReason::AnalysisFailed, e))?;
+        frf.transmissibility(&out)
+    } else {
+        None
+    };
+    fill_curves(request, n, row, |curve, k| {
+        let entry = match (curve, &t) {
+            (Response::Coordinate { coordinate, channel }, _) => frf.h[k].get((coordinate, channel)),
+            (Response::Transmissibility { output, channel }, Some(t)) => t[k].get((output, channel)),
+            (Response::Transmissibility { .. }, None) => None,
+        };
+        entry.map_or(f64::NAN, |z| z.norm())
+    });
+    Ok(())
+}
+
+fn check_operating_point(q0: &[f64]) -> Result<(), Failure> {
+    if q0.iter().all(|v| v.is_finite()) {
+        Ok(())
+    } else {
+        Err(Failure::new(
             FailureReason::NonPhysical,
             "the operating point contains NaN or infinity",
-        ));
+        ))
     }
-    let lin = M::linearize(p, q0);
-    if !lin.m0.iter().chain(lin.k0.iter()).all(|v| v.is_finite()) {
+}
+
+fn needs_outputs(request: &ResponseRequest) -> bool {
+    request
+        .curves
+        .iter()
+        .any(|c| matches!(c, Response::Transmissibility { .. }))
+}
+
+/// The modal part of a sample, on a fixed or a dynamic dimension `D` (one body for both): the
+/// undamped eigenvalues of `(M0, K0)` by the Cholesky reduction and [`symmetric_eigenvalues_in_place`]
+/// on the work space `a` (`n x n`), the margin into `row[n]` and the frequencies into
+/// `row[..n]`.
+fn modes_into<D: Dim>(
+    m0: &OMatrix<f64, D, D>,
+    k0: &OMatrix<f64, D, D>,
+    a: &mut [f64],
+    row: &mut [f64],
+) -> Result<(), Failure>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    let n = m0.nrows();
+    if !m0.iter().chain(k0.iter()).all(|v| v.is_finite()) {
         return Err(Failure::new(
             FailureReason::AnalysisFailed,
             "the linear matrices contain NaN or infinity",
         ));
     }
-    let m = (lin.m0 + lin.m0.transpose()) * 0.5;
-    let k = (lin.k0 + lin.k0.transpose()) * 0.5;
+    let m = (m0 + m0.transpose()) * 0.5;
+    let k = (k0 + k0.transpose()) * 0.5;
     let chol = m.cholesky().ok_or_else(|| {
         Failure::new(
             FailureReason::MassNotPositiveDefinite,
@@ -90,65 +182,54 @@ where
                 "the mass matrix's Cholesky factor is singular",
             )
         })?;
-    let mut a = [[0.0; N]; N];
-    for (i, r) in a.iter_mut().enumerate() {
-        for (j, v) in r.iter_mut().enumerate() {
-            *v = 0.5 * (reduced[(i, j)] + reduced[(j, i)]);
+    for i in 0..n {
+        for j in 0..n {
+            a[i * n + j] = 0.5 * (reduced[(i, j)] + reduced[(j, i)]);
         }
     }
-    let lambda = symmetric_eigenvalues(a);
+    let (lambda, rest) = row.split_at_mut(n);
+    symmetric_eigenvalues_in_place(a, lambda);
     let scale = lambda
         .iter()
         .map(|v| v.abs())
         .fold(0.0, f64::max)
         .max(f64::MIN_POSITIVE);
-    row[N] = stability_margin_hz(lambda[0]);
-    if lambda[0] <= 1e-12 * scale {
+    let lowest = lambda.first().copied().unwrap_or(f64::NAN);
+    rest[0] = stability_margin_hz(lowest);
+    if lowest <= 1e-12 * scale {
+        let margin = rest[0];
+        lambda.fill(f64::NAN);
         return Err(Failure::new(
             FailureReason::Unstable,
             format!(
                 "the operating point is unstable: the lowest omega^2 is {} 1/s^2 (stability \
                  margin {} Hz)",
-                readable(lambda[0]),
-                readable(row[N])
+                readable(lowest),
+                readable(margin)
             ),
         ));
     }
     let two_pi = 2.0 * std::f64::consts::PI;
-    for (f, l) in row[..N].iter_mut().zip(lambda) {
-        *f = l.sqrt() / two_pi;
-    }
-    let Some((request, damping)) = response else {
-        return Ok(());
-    };
-    let failed = |e: crate::analysis::AnalysisError| Failure::new(FailureReason::AnalysisFailed, e);
-    let c = damping_matrix(&lin.m0, &lin.c0, &lin.k0, damping).map_err(failed)?;
-    let frf = frequency_response(&lin, &c, &request.grid_hz).map_err(failed)?;
-    let needs_outputs = request
-        .curves
-        .iter()
-        .any(|c| matches!(c, Response::Transmissibility { .. }));
-    let t = needs_outputs.then(|| frf.transmissibility(&M::linearize_outputs(p, q0)));
-    let g = request.grid_hz.len();
-    for (ci, curve) in request.curves.iter().enumerate() {
-        let out = &mut row[N + 1 + ci * g..N + 1 + (ci + 1) * g];
-        for (k, o) in out.iter_mut().enumerate() {
-            *o = match (*curve, &t) {
-                (
-                    Response::Coordinate {
-                        coordinate,
-                        channel,
-                    },
-                    _,
-                ) => frf.h[k][(coordinate, channel)].norm(),
-                (Response::Transmissibility { output, channel }, Some(t)) => {
-                    t[k][(output, channel)].norm()
-                }
-                (Response::Transmissibility { .. }, None) => f64::NAN,
-            };
-        }
+    for f in lambda.iter_mut() {
+        *f = f.sqrt() / two_pi;
     }
     Ok(())
+}
+
+/// Writes each curve's values on the grid after the `n` frequencies and the margin.
+fn fill_curves(
+    request: &ResponseRequest,
+    n: usize,
+    row: &mut [f64],
+    value: impl Fn(Response, usize) -> f64,
+) {
+    let g = request.grid_hz.len();
+    for (ci, curve) in request.curves.iter().enumerate() {
+        let out = &mut row[n + 1 + ci * g..n + 1 + (ci + 1) * g];
+        for (k, o) in out.iter_mut().enumerate() {
+            *o = value(*curve, k);
+        }
+    }
 }
 
 #[cfg(test)]
