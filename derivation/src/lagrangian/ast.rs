@@ -10,7 +10,8 @@
 //!             | "let" Ident "=" expr ";"
 //!             | ("kinetic" | "potential" | "dissipation") "=" expr ";"
 //!             | "forces"  "{" (Ident ":" expr),* "}"
-//!             | "outputs" "{" (attr* Ident "=" expr),* "}"
+//!             | "outputs" "{" (attr* Ident ("[" unit-tokens "]")? "=" expr),* "}"
+//!             | "operating_point" "{" (Ident "=" expr),* "}"   (constants; coordinates only)
 //!             | "generate" "{" Ident,* "}"     (optional generated items: `sensitivities`)
 //! decl       := attr* Ident ("[" unit-tokens "]")? ((">" | ">=") "0")? ("=" default)?
 //!               ("tex" LitStr)?
@@ -32,6 +33,7 @@ mod kw {
     syn::custom_keyword!(outputs);
     syn::custom_keyword!(tex);
     syn::custom_keyword!(generate);
+    syn::custom_keyword!(operating_point);
 }
 
 /// A sign constraint on a parameter.
@@ -93,13 +95,15 @@ impl EnergyKind {
     }
 }
 
-/// A named output quantity (`attr* name = expr`).
+/// A named output quantity (`attr* name [unit] = expr`).
 #[derive(Debug, Clone)]
 pub struct Output {
     /// Doc comments.
     pub attrs: Vec<Attribute>,
     /// Name.
     pub name: Ident,
+    /// Unit, as written between brackets (documentation, like every unit).
+    pub unit: Option<String>,
     /// Scalar or vector expression of coordinates, parameters and excitation.
     pub value: Expr,
 }
@@ -124,6 +128,9 @@ pub enum Item {
     /// `generate { sensitivities }`: optional generated items, checked by name in
     /// [`super::check`].
     Generate(Span, Vec<Ident>),
+    /// `operating_point { q = expr, ... }`: the default operating point, a constant per listed
+    /// coordinate (checked in [`super::check`]).
+    OperatingPoint(Span, Vec<(Ident, Expr)>),
 }
 
 /// A whole model definition.
@@ -169,18 +176,22 @@ fn expr_until_comma(input: ParseStream) -> syn::Result<Expr> {
     Ok(Expr { tokens, span })
 }
 
+/// `[unit tokens]`, if present, as text.
+fn unit(input: ParseStream) -> syn::Result<Option<String>> {
+    if !input.peek(syn::token::Bracket) {
+        return Ok(None);
+    }
+    let content;
+    bracketed!(content in input);
+    let t: TokenStream = content.parse()?;
+    Ok(Some(t.to_string()))
+}
+
 impl Parse for Decl {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let attrs = input.call(Attribute::parse_outer)?;
         let name: Ident = input.parse()?;
-        let unit = if input.peek(syn::token::Bracket) {
-            let content;
-            bracketed!(content in input);
-            let t: TokenStream = content.parse()?;
-            Some(t.to_string())
-        } else {
-            None
-        };
+        let unit = unit(input)?;
         let bound = if input.peek(Token![>=]) {
             input.parse::<Token![>=]>()?;
             zero_literal(input)?;
@@ -300,14 +311,27 @@ impl Parse for Item {
             while !content.is_empty() {
                 let attrs = content.call(Attribute::parse_outer)?;
                 let name: Ident = content.parse()?;
+                let unit = unit(&content)?;
                 content.parse::<Token![=]>()?;
                 list.push(Output {
                     attrs,
                     name,
+                    unit,
                     value: expr_until_comma(&content)?,
                 });
             }
             Ok(Item::Outputs(k.span, list))
+        } else if look.peek(kw::operating_point) {
+            let k: kw::operating_point = input.parse()?;
+            let content;
+            braced!(content in input);
+            let mut list = Vec::new();
+            while !content.is_empty() {
+                let q: Ident = content.parse()?;
+                content.parse::<Token![=]>()?;
+                list.push((q, expr_until_comma(&content)?));
+            }
+            Ok(Item::OperatingPoint(k.span, list))
         } else if look.peek(kw::generate) {
             let k: kw::generate = input.parse()?;
             let content;

@@ -15,6 +15,7 @@ use crate::expr::{Id, Pool, SymbolId};
 use crate::lagrange::{DeriveError, MechanicalSystem};
 use crate::parse::{parse_tokens, Scope, Value, FUNCTIONS};
 use crate::pipeline::Derived;
+use crate::print::latex_symbol;
 use crate::symbol::{Symbol, SymbolKind};
 
 /// Collects errors so several independent ones are reported at once.
@@ -55,6 +56,8 @@ impl Ctxt {
 pub struct OutputExpr {
     /// The output's doc comment lines.
     pub docs: Vec<String>,
+    /// The output's unit as written (`[m]`), shared by its components.
+    pub unit: Option<String>,
     /// `(name, value)` per component: `head.x` style names, `name` alone for a scalar.
     pub components: Vec<(String, Id)>,
 }
@@ -93,6 +96,143 @@ pub struct Declarations {
     /// The value of each parameter's default (`None`: the parameter is required), in
     /// declaration order; every value is finite and satisfies the parameter's bound.
     pub defaults: Vec<Option<f64>>,
+    /// The declared default operating point `q0`, one finite value per coordinate in
+    /// declaration order (0 where `operating_point { .. }` does not list the coordinate).
+    pub operating_point: Vec<f64>,
+    /// What the model declares, as plain data: the content of the generated
+    /// `Model::DESCRIPTION`, also what a model loaded at run time describes itself by.
+    pub description: Description,
+}
+
+/// One declared name as documentation: a coordinate, an excitation channel or a scalar output
+/// channel (the plain-data twin of `model::Declared`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Declared {
+    /// The name (`theta_n`; `head.x` for a component of a vector output).
+    pub name: String,
+    /// The unit as written between brackets (`N * m / rad`), `""` where none is declared.
+    pub unit: String,
+    /// The LaTeX the printed equations use for it (the declared `tex`, or the one derived from
+    /// the name).
+    pub tex: String,
+    /// The first paragraph of its doc comment, on one line (`""` without one).
+    pub doc: String,
+}
+
+/// A declared parameter as documentation, with its bound and default (the plain-data twin of
+/// `model::DeclaredParameter`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct DeclaredParameter {
+    /// Name, unit, LaTeX and doc.
+    pub declared: Declared,
+    /// The declared sign constraint, if any.
+    pub bound: Option<Bound>,
+    /// The declared default's value, if any (finite, within the bound).
+    pub default: Option<f64>,
+}
+
+/// Everything a model declares about itself, as plain data without tokens: names, units,
+/// LaTeX, docs, bounds, defaults and the default operating point (the plain-data twin of
+/// `model::Description`). The macro renders it as the constant `Model::DESCRIPTION`; a model
+/// loaded at run time builds its description from the same value, so the two cannot differ.
+#[derive(Debug, Clone, PartialEq, Default)]
+pub struct Description {
+    /// The model's name.
+    pub name: String,
+    /// The first paragraph of the model's doc comment, on one line.
+    pub doc: String,
+    /// The generalized coordinates, in equation order.
+    pub coordinates: Vec<Declared>,
+    /// The excitation channels, in declaration order.
+    pub channels: Vec<Declared>,
+    /// One entry per scalar output channel (`head.x`), with its output's unit and doc.
+    pub outputs: Vec<Declared>,
+    /// The parameters, in declaration order.
+    pub parameters: Vec<DeclaredParameter>,
+    /// The declared default operating point (0 where not declared), one per coordinate.
+    pub operating_point: Vec<f64>,
+    /// Whether the model declares a Rayleigh dissipation function.
+    pub dissipation: bool,
+    /// Whether `generate { sensitivities }` is declared.
+    pub sensitivities: bool,
+}
+
+/// The first paragraph of doc comment lines (up to the first empty line), joined on one line.
+pub fn first_paragraph(lines: &[String]) -> String {
+    lines
+        .iter()
+        .take_while(|l| !l.is_empty())
+        .map(String::as_str)
+        .collect::<Vec<_>>()
+        .join(" ")
+}
+
+/// A declaration's name, unit, LaTeX (that of its symbol) and doc.
+fn declared(pool: &Pool, d: &Decl, symbol: SymbolId) -> Declared {
+    Declared {
+        name: d.name.to_string(),
+        unit: d.unit.clone().unwrap_or_default(),
+        tex: latex_symbol(pool.symbol(symbol)),
+        doc: first_paragraph(&doc_lines(&d.attrs)),
+    }
+}
+
+/// The description of a checked model from its declarations, outputs and whether it has a
+/// dissipation function: what `Model::DESCRIPTION` renders.
+pub fn describe(
+    pool: &Pool,
+    declarations: &Declarations,
+    outputs: &[OutputExpr],
+    dissipation: bool,
+) -> Description {
+    let d = declarations;
+    let list = |decls: &[Decl], symbols: &[SymbolId]| -> Vec<Declared> {
+        decls
+            .iter()
+            .zip(symbols)
+            .map(|(decl, &s)| declared(pool, decl, s))
+            .collect()
+    };
+    let outputs = outputs
+        .iter()
+        .flat_map(|o| {
+            let doc = first_paragraph(&o.docs);
+            let unit = o.unit.clone().unwrap_or_default();
+            o.components.iter().map(move |(name, _)| Declared {
+                name: name.clone(),
+                unit: unit.clone(),
+                // `head.x` is written like a symbol `head_x`: `\mathrm{head}_{x}`.
+                tex: latex_symbol(&Symbol::new(
+                    &name.replace('.', "_"),
+                    SymbolKind::Parameter,
+                    0,
+                    0,
+                )),
+                doc: doc.clone(),
+            })
+        })
+        .collect();
+    Description {
+        name: d.def.name.to_string(),
+        doc: first_paragraph(&doc_lines(&d.def.attrs)),
+        coordinates: list(&d.coordinates, &d.coordinate_symbols),
+        channels: list(&d.excitation, &d.channel_symbols),
+        outputs,
+        parameters: d
+            .parameters
+            .iter()
+            .zip(&d.parameter_symbols)
+            .zip(&d.defaults)
+            .map(|((decl, &s), &default)| DeclaredParameter {
+                declared: declared(pool, decl, s),
+                bound: decl.bound,
+                default,
+            })
+            .collect(),
+        operating_point: d.operating_point.clone(),
+        dissipation,
+        sensitivities: generates(&d.def, "sensitivities"),
+    }
 }
 
 /// A checked definition: declarations, their symbols, and every expression parsed.
@@ -139,6 +279,7 @@ struct Sections<'a> {
     forces: Option<(Span, &'a Vec<(Ident, Expr)>)>,
     outputs: Option<(Span, &'a Vec<Output>)>,
     generate: Option<(Span, &'a Vec<Ident>)>,
+    operating_point: Option<(Span, &'a Vec<(Ident, Expr)>)>,
     lets: Vec<(&'a Ident, &'a Expr)>,
 }
 
@@ -168,6 +309,7 @@ fn sections<'a>(def: &'a LagrangianDef, cx: &mut Ctxt) -> Sections<'a> {
         forces: None,
         outputs: None,
         generate: None,
+        operating_point: None,
         lets: Vec::new(),
     };
     let once = |slot: &mut Option<(Span, &'a Vec<Decl>)>,
@@ -203,6 +345,11 @@ fn sections<'a>(def: &'a LagrangianDef, cx: &mut Ctxt) -> Sections<'a> {
             Item::Outputs(sp, v) => {
                 if s.outputs.replace((*sp, v)).is_some() {
                     cx.error(*sp, "`outputs` appears twice");
+                }
+            }
+            Item::OperatingPoint(sp, v) => {
+                if s.operating_point.replace((*sp, v)).is_some() {
+                    cx.error(*sp, "`operating_point` appears twice");
                 }
             }
             Item::Generate(sp, v) => {
@@ -310,9 +457,19 @@ fn declared_names(sec: &Sections, cx: &mut Ctxt) -> Names {
                 );
             }
             if let Some(e) = &d.default {
+                // A coordinate's "default" is its operating point, which has its own section.
+                let hint = if what == "coordinate" {
+                    format!(
+                        ": a coordinate's default operating point goes in \
+                         `operating_point {{ {} = {} }}`",
+                        d.name, e.tokens
+                    )
+                } else {
+                    String::new()
+                };
                 cx.push(syn::Error::new_spanned(
                     &e.tokens,
-                    format!("default values apply to parameters, not {plural}"),
+                    format!("default values apply to parameters, not {plural}{hint}"),
                 ));
             }
         }
@@ -371,6 +528,34 @@ fn scalar(pool: &mut Pool, scope: &Scope, e: &Expr, what: &str, cx: &mut Ctxt) -
     }
 }
 
+/// The value of a constant expression (numbers, `1 / 3`, functions of numbers), or `None` with
+/// the mistake recorded: `what` (`the default of `k``) must be a scalar naming no symbol, whose
+/// value is finite.
+fn constant(pool: &mut Pool, scope: &Scope, e: &Expr, what: &str, cx: &mut Ctxt) -> Option<f64> {
+    let id = scalar(pool, scope, e, what, cx)?;
+    if let Some(&s) = pool.free_symbols(id).first() {
+        cx.push(syn::Error::new_spanned(
+            &e.tokens,
+            format!(
+                "{what} must be a constant, but it reads `{}`: write a number or an expression \
+                 of numbers",
+                pool.symbol(s).source()
+            ),
+        ));
+        return None;
+    }
+    match pool.eval(id, &Env::new()) {
+        Ok(v) if v.is_finite() => Some(v),
+        _ => {
+            cx.push(syn::Error::new_spanned(
+                &e.tokens,
+                format!("{what} is not a finite number"),
+            ));
+            None
+        }
+    }
+}
+
 /// Each default is a finite constant satisfying its parameter's bound.
 fn defaults(
     pool: &mut Pool,
@@ -383,28 +568,7 @@ fn defaults(
         .map(|d| {
             let e = d.default.as_ref()?;
             let name = &d.name;
-            let id = scalar(pool, scope, e, &format!("the default of `{name}`"), cx)?;
-            if let Some(&s) = pool.free_symbols(id).first() {
-                cx.push(syn::Error::new_spanned(
-                    &e.tokens,
-                    format!(
-                        "the default of `{name}` must be a constant, but it reads `{}`: \
-                         write a number or an expression of numbers",
-                        pool.symbol(s).source()
-                    ),
-                ));
-                return None;
-            }
-            let value = match pool.eval(id, &Env::new()) {
-                Ok(v) if v.is_finite() => v,
-                _ => {
-                    cx.push(syn::Error::new_spanned(
-                        &e.tokens,
-                        format!("the default of `{name}` is not a finite number"),
-                    ));
-                    return None;
-                }
-            };
+            let value = constant(pool, scope, e, &format!("the default of `{name}`"), cx)?;
             let violated = match d.bound {
                 Some(Bound::Positive) if value <= 0.0 => Some("> 0"),
                 Some(Bound::NonNegative) if value < 0.0 => Some(">= 0"),
@@ -422,6 +586,73 @@ fn defaults(
         .collect()
 }
 
+/// `a parameter`, `an excitation channel`: what a declared name is, with its article.
+fn with_article(what: &str) -> String {
+    let article = if what.starts_with(['a', 'e', 'i', 'o', 'u']) {
+        "an"
+    } else {
+        "a"
+    };
+    format!("{article} {what}")
+}
+
+/// The default operating point: a finite constant per listed coordinate, each at most once, 0
+/// for the coordinates not listed.
+fn operating_point(
+    pool: &mut Pool,
+    scope: &Scope,
+    sec: &Sections,
+    names: &Names,
+    cx: &mut Ctxt,
+) -> Vec<f64> {
+    let coordinates = sec.decls()[0].1;
+    let mut values = vec![0.0; coordinates.len()];
+    let Some((_, list)) = sec.operating_point else {
+        return values;
+    };
+    let mut given: BTreeMap<String, Span> = BTreeMap::new();
+    for (q, e) in list {
+        let name = q.to_string();
+        let index = coordinates.iter().position(|d| d.name == name);
+        if index.is_none() {
+            match names.get(&name) {
+                Some((what, _)) => cx.error(
+                    q.span(),
+                    format!(
+                        "`{name}` is {}, not a coordinate: the operating point gives \
+                         values of coordinates",
+                        with_article(what)
+                    ),
+                ),
+                None => cx.error(
+                    q.span(),
+                    format!(
+                        "unknown coordinate `{name}`: the operating point gives values of \
+                         declared coordinates"
+                    ),
+                ),
+            }
+        }
+        if given.insert(name.clone(), q.span()).is_some() {
+            cx.error(
+                q.span(),
+                format!("the operating point of `{name}` is given twice"),
+            );
+        }
+        let value = constant(
+            pool,
+            scope,
+            e,
+            &format!("the operating point of `{name}`"),
+            cx,
+        );
+        if let (Some(i), Some(v)) = (index, value) {
+            values[i] = v;
+        }
+    }
+    values
+}
+
 /// Generalized forces per coordinate (zero where none is given), or none at all.
 fn forces(pool: &mut Pool, scope: &Scope, sec: &Sections, names: &Names, cx: &mut Ctxt) -> Vec<Id> {
     let Some((_, list)) = sec.forces else {
@@ -435,8 +666,9 @@ fn forces(pool: &mut Pool, scope: &Scope, sec: &Sections, names: &Names, cx: &mu
             Some((what, _)) => cx.error(
                 q.span(),
                 format!(
-                    "`{name}` is a {what}, not a coordinate: generalized forces are given per \
-                     coordinate"
+                    "`{name}` is {}, not a coordinate: generalized forces are given per \
+                     coordinate",
+                    with_article(what)
                 ),
             ),
             None => cx.error(q.span(), format!("unknown coordinate `{name}`")),
@@ -507,6 +739,7 @@ fn outputs(pool: &mut Pool, scope: &Scope, sec: &Sections, cx: &mut Ctxt) -> Vec
         }
         outputs.push(OutputExpr {
             docs: doc_lines(&o.attrs),
+            unit: o.unit.clone(),
             components,
         });
     }
@@ -530,6 +763,7 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
     scope.declare(Symbol::time("t"));
 
     let defaults = defaults(&mut pool, &scope, parameters, &mut cx);
+    let operating_point = operating_point(&mut pool, &scope, &sec, &names, &mut cx);
     for (name, e) in &sec.lets {
         match parse_tokens(&mut pool, &scope, e.tokens.clone()) {
             Ok(v) => scope.bind(&name.to_string(), v),
@@ -578,7 +812,7 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
         parameters.to_vec(),
         excitation.to_vec(),
     );
-    let declarations = Declarations {
+    let mut declarations = Declarations {
         def,
         coordinates,
         parameters,
@@ -587,7 +821,10 @@ pub fn check(def: LagrangianDef) -> Result<Checked, syn::Error> {
         parameter_symbols,
         channel_symbols,
         defaults,
+        operating_point,
+        description: Description::default(),
     };
+    declarations.description = describe(&pool, &declarations, &outputs, dissipation.is_some());
     Ok(Checked {
         pool,
         declarations,
