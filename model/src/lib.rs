@@ -40,8 +40,8 @@ pub mod runtime;
 
 pub use model_macros::lagrangian;
 pub use runtime::{
-    Base, Energy, Linearization, Model, ModelError, OutputLinearization, Outputs, ParameterBound,
-    ParameterSet,
+    Base, Declared, DeclaredParameter, Description, Energy, Linearization, Model, ModelError,
+    OutputLinearization, Outputs, ParameterBound, ParameterSet,
 };
 
 /// What generated code needs, re-exported so a user crate depends on `model` alone.

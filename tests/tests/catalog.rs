@@ -83,3 +83,130 @@ fn the_scan_finds_blocks_and_skips_other_macros() {
     let src = "lagrangian! { /// doc\n pub A { } }\nprintln!(\"x\");\nmodel::lagrangian! { B { } }";
     assert_eq!(lagrangian_names(src), ["A", "B"]);
 }
+
+/// Checks model `M`'s `DESCRIPTION` against its other constants and its parameter set
+/// (`defaults` is `<M>Parameters::DEFAULTS`, an inherent constant generic code cannot name),
+/// and that `from_values` and `write_values` invert each other. Returns the model's name.
+fn description_agrees<M, const N: usize, const C: usize, const K: usize>(
+    defaults: &[(&str, f64)],
+) -> &'static str
+where
+    M: model::Model<N, C, K>,
+{
+    use model::{ParameterBound, ParameterSet};
+    let d = M::DESCRIPTION;
+    let names =
+        |v: &[model::Declared]| -> Vec<String> { v.iter().map(|x| x.name.to_string()).collect() };
+    assert_eq!(d.name, M::NAME);
+    assert_eq!(names(&d.coordinates), M::COORDINATES, "{}", M::NAME);
+    assert_eq!(names(&d.channels), M::CHANNELS, "{}", M::NAME);
+    assert_eq!(names(&d.outputs), M::OUTPUTS, "{}", M::NAME);
+    let parameters: Vec<&str> = d.parameters.iter().map(|p| &*p.declared.name).collect();
+    assert_eq!(parameters, M::Parameters::NAMES, "{}", M::NAME);
+    let units: Vec<&str> = d.parameters.iter().map(|p| &*p.declared.unit).collect();
+    assert_eq!(units, M::Parameters::UNITS, "{}", M::NAME);
+    let bounds: Vec<ParameterBound> = d.parameters.iter().map(|p| p.bound).collect();
+    assert_eq!(bounds, M::Parameters::BOUNDS, "{}", M::NAME);
+    let declared: Vec<(&str, f64)> = d
+        .parameters
+        .iter()
+        .filter_map(|p| Some((&*p.declared.name, p.default?)))
+        .collect();
+    assert_eq!(declared, defaults, "{}", M::NAME);
+    assert_eq!(d.operating_point.len(), N, "{}", M::NAME);
+    for p in d.parameters.iter() {
+        if let Some(v) = p.default {
+            assert!(p.bound.admits(v), "{}: {} = {v}", M::NAME, p.declared.name);
+        }
+    }
+    // Distinct values, so a permutation would show.
+    let values: Vec<f64> = (0..d.parameters.len()).map(|i| 0.5 + i as f64).collect();
+    let p = M::Parameters::from_values(&values).expect("one value per parameter");
+    for (i, v) in values.iter().enumerate() {
+        assert_eq!(p.value(i), Some(*v), "{}", M::NAME);
+    }
+    let mut out = vec![f64::NAN; values.len()];
+    p.write_values(&mut out);
+    assert_eq!(out, values, "{}", M::NAME);
+    assert!(M::Parameters::from_values(&values[1..]).is_none());
+    assert!(M::Parameters::from_values(&[values.clone(), vec![1.0]].concat()).is_none());
+    M::NAME
+}
+
+#[test]
+fn every_description_agrees_with_its_model() {
+    use model::models::*;
+    let checked = [
+        description_agrees::<HeadNeck4, _, _, _>(HeadNeck4Parameters::DEFAULTS),
+        description_agrees::<HeadNeck6, _, _, _>(HeadNeck6Parameters::DEFAULTS),
+        description_agrees::<HeadNeck4Exact, _, _, _>(HeadNeck4ExactParameters::DEFAULTS),
+        description_agrees::<ThetaH1, _, _, _>(ThetaH1Parameters::DEFAULTS),
+        description_agrees::<Chain1, _, _, _>(chains::Chain1Parameters::DEFAULTS),
+        description_agrees::<Chain2, _, _, _>(chains::Chain2Parameters::DEFAULTS),
+        description_agrees::<Chain3, _, _, _>(chains::Chain3Parameters::DEFAULTS),
+        description_agrees::<Chain4, _, _, _>(chains::Chain4Parameters::DEFAULTS),
+    ];
+    let listed: Vec<&str> = CATALOG.iter().map(|e| e.name).collect();
+    assert_eq!(checked, listed[..], "every catalog model is checked");
+}
+
+/// The checked declarations' plain-data description (what a model loaded at run time is
+/// described by) as a `model::Description` that owns its data.
+fn owned(d: &derivation::lagrangian::check::Description) -> model::Description {
+    use derivation::lagrangian::ast::Bound;
+    use derivation::lagrangian::check::Declared;
+    let declared = |x: &Declared| model::Declared {
+        name: x.name.clone().into(),
+        unit: x.unit.clone().into(),
+        tex: x.tex.clone().into(),
+        doc: x.doc.clone().into(),
+    };
+    let list = |v: &[Declared]| v.iter().map(declared).collect::<Vec<_>>().into();
+    model::Description {
+        name: d.name.clone().into(),
+        doc: d.doc.clone().into(),
+        coordinates: list(&d.coordinates),
+        channels: list(&d.channels),
+        outputs: list(&d.outputs),
+        parameters: d
+            .parameters
+            .iter()
+            .map(|p| model::DeclaredParameter {
+                declared: declared(&p.declared),
+                bound: match p.bound {
+                    Some(Bound::Positive) => model::ParameterBound::Positive,
+                    Some(Bound::NonNegative) => model::ParameterBound::NonNegative,
+                    None => model::ParameterBound::Unbounded,
+                },
+                default: p.default,
+            })
+            .collect::<Vec<_>>()
+            .into(),
+        operating_point: d.operating_point.clone().into(),
+        dissipation: d.dissipation,
+        sensitivities: d.sensitivities,
+    }
+}
+
+fn description_of<M, const N: usize, const C: usize, const K: usize>() -> model::Description
+where
+    M: model::Model<N, C, K>,
+{
+    M::DESCRIPTION
+}
+
+/// The compiled description of every catalog model is the one its checked source gives, as a
+/// model loaded from text would have it: the two are rendered from one value.
+#[test]
+fn compiled_descriptions_are_the_checked_ones() {
+    macro_rules! compare {
+        ($($ty:ident = $file:literal),* $(,)?) => {$({
+            let entry = model::models::catalog::find(stringify!($ty)).unwrap();
+            let checked = derivation::lagrangian::source::check(entry.source, entry.name)
+                .expect("a catalog model checks");
+            let compiled = description_of::<model::models::$ty, _, _, _>();
+            assert_eq!(owned(&checked.declarations.description), compiled, "{}", entry.name);
+        })*};
+    }
+    model::for_each_model!(compare);
+}

@@ -1,11 +1,13 @@
 //! What generated models implement and return: the [`Model`] trait, base motion [`Base`],
 //! parameter sets, energies, linearizations and output values, and the typed errors.
 
+mod description;
 mod error;
 mod sensitivity;
 mod solve;
 mod types;
 
+pub use description::{Declared, DeclaredParameter, Description};
 pub use error::ModelError;
 pub use sensitivity::LinearSensitivity;
 pub use solve::{solve_accelerations, MASS_PIVOT_RATIO_MIN};
@@ -65,6 +67,13 @@ pub trait ParameterSet: Clone + std::fmt::Debug {
     }
     /// Sets a value by name.
     fn set(&mut self, name: &str, value: f64) -> Result<(), ModelError>;
+    /// The parameters from their values in declaration order (the order of
+    /// [`ParameterSet::NAMES`]); `None` unless `values` has exactly one value per parameter.
+    /// Nothing is validated: see [`ParameterSet::validate`].
+    fn from_values(values: &[f64]) -> Option<Self>;
+    /// Writes the values in declaration order into `out`, which must hold exactly one entry per
+    /// parameter (it panics otherwise, as `slice::copy_from_slice` does).
+    fn write_values(&self, out: &mut [f64]);
     /// Checks that every value is finite and satisfies its declared bound (`> 0`, `>= 0`).
     fn validate(&self) -> Result<(), ModelError>;
 }
@@ -91,6 +100,9 @@ pub trait Model<const N: usize, const C: usize, const K: usize> {
     const LINEAR_EQUATIONS: &'static str;
     /// Linearized equations, LaTeX.
     const LINEAR_EQUATIONS_LATEX: &'static str;
+    /// Everything the model declares, as data: names, units, LaTeX, docs, bounds, defaults and
+    /// the default operating point (what a model loaded at run time describes itself by, too).
+    const DESCRIPTION: Description;
 
     /// Mass matrix `M(q)`.
     fn mass_matrix(p: &Self::Parameters, q: &SVector<f64, N>) -> SMatrix<f64, N, N>;

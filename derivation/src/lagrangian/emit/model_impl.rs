@@ -1,12 +1,71 @@
-//! The `::model::Model` trait implementation: names, equation text, and the functions
-//! forwarded to the inherent ones.
+//! The `::model::Model` trait implementation: names, equation text, the description, and the
+//! functions forwarded to the inherent ones.
 
 use proc_macro2::TokenStream;
 use quote::quote;
 
+use super::super::ast::Bound;
+use super::super::check::{Declared, Description};
 use super::super::derive::Built;
+use super::parameters::float;
 use super::text::EquationText;
 use super::Context;
+
+/// `::std::borrow::Cow::Borrowed(...)` of a constant.
+fn borrowed(value: TokenStream) -> TokenStream {
+    quote!(::std::borrow::Cow::Borrowed(#value))
+}
+
+/// A `::model::Declared` constant.
+fn declared(d: &Declared) -> TokenStream {
+    let [name, unit, tex, doc] = [&d.name, &d.unit, &d.tex, &d.doc].map(|s| borrowed(quote!(#s)));
+    quote!(::model::Declared { name: #name, unit: #unit, tex: #tex, doc: #doc })
+}
+
+/// The `::model::Description` constant rendering the checked description (the one value that
+/// a model loaded at run time is described by too).
+fn description(d: &Description) -> TokenStream {
+    let [name, doc] = [&d.name, &d.doc].map(|s| borrowed(quote!(#s)));
+    let list = |v: &[Declared]| {
+        let items = v.iter().map(declared);
+        borrowed(quote!(&[#(#items),*]))
+    };
+    let (coordinates, channels, outputs) =
+        (list(&d.coordinates), list(&d.channels), list(&d.outputs));
+    let parameters = d.parameters.iter().map(|p| {
+        let declared = declared(&p.declared);
+        let bound = match p.bound {
+            Some(Bound::Positive) => quote!(::model::ParameterBound::Positive),
+            Some(Bound::NonNegative) => quote!(::model::ParameterBound::NonNegative),
+            None => quote!(::model::ParameterBound::Unbounded),
+        };
+        let default = match p.default {
+            Some(v) => {
+                let v = float(v);
+                quote!(::core::option::Option::Some(#v))
+            }
+            None => quote!(::core::option::Option::None),
+        };
+        quote!(::model::DeclaredParameter { declared: #declared, bound: #bound, default: #default })
+    });
+    let parameters = borrowed(quote!(&[#(#parameters),*]));
+    let op = d.operating_point.iter().map(|&v| float(v));
+    let operating_point = borrowed(quote!(&[#(#op),*]));
+    let (dissipation, sensitivities) = (d.dissipation, d.sensitivities);
+    quote! {
+        ::model::Description {
+            name: #name,
+            doc: #doc,
+            coordinates: #coordinates,
+            channels: #channels,
+            outputs: #outputs,
+            parameters: #parameters,
+            operating_point: #operating_point,
+            dissipation: #dissipation,
+            sensitivities: #sensitivities,
+        }
+    }
+}
 
 /// `impl ::model::Model<n, c, k> for <Name>`.
 pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
@@ -36,6 +95,7 @@ pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
         linear_plain,
         linear_latex,
     } = text;
+    let description = description(&decl.description);
     quote! {
         #[automatically_derived]
         impl ::model::Model<#n, #c, #k> for #name {
@@ -48,6 +108,7 @@ pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
             const EQUATIONS_LATEX: &'static str = #latex;
             const LINEAR_EQUATIONS: &'static str = #linear_plain;
             const LINEAR_EQUATIONS_LATEX: &'static str = #linear_latex;
+            const DESCRIPTION: ::model::Description = #description;
             fn mass_matrix(p: &#pname, q: &#vecn) -> #matn { Self::mass_matrix(p, q) }
             fn residual(p: &#pname, q: &#vecn, qd: &#vecn, qdd: &#vecn, base: &#base_t) -> #vecn {
                 Self::residual(p, q, qd, qdd, base)

@@ -75,6 +75,7 @@ pub fn items(cx: &Context, decl: &Declarations) -> TokenStream {
         .collect();
     let field_docs: Vec<TokenStream> = decl.parameters.iter().map(field_docs).collect();
     let indices: Vec<usize> = (0..fields.len()).collect();
+    let count = fields.len();
     let checks: Vec<TokenStream> = decl.parameters.iter().map(check).collect();
     let pdoc = format!(" Parameters of [`{name}`], one `f64` per declared parameter (SI units unless the declaration says otherwise).");
     let rname = format_ident!("{}Required", name);
@@ -115,6 +116,15 @@ pub fn items(cx: &Context, decl: &Declarations) -> TokenStream {
                 #( #checks )*
                 ::core::result::Result::Ok(())
             }
+            fn from_values(values: &[f64]) -> ::core::option::Option<Self> {
+                if values.len() != #count {
+                    return ::core::option::Option::None;
+                }
+                ::core::option::Option::Some(#pname { #( #fields: values[#indices], )* })
+            }
+            fn write_values(&self, out: &mut [f64]) {
+                out.copy_from_slice(&[#( self.#fields ),*]);
+            }
         }
 
         #required
@@ -122,7 +132,7 @@ pub fn items(cx: &Context, decl: &Declarations) -> TokenStream {
 }
 
 /// A float literal; a negative value is a negated literal, since literals carry no sign.
-fn float(v: f64) -> TokenStream {
+pub(crate) fn float(v: f64) -> TokenStream {
     let lit = Literal::f64_unsuffixed(v.abs());
     if v < 0.0 {
         quote!(-#lit)
