@@ -18,7 +18,7 @@ use model::analysis::sweep::{
     bands, evaluate_sample, run, Design, Distribution, Failure, Layout, Shard, SweepSpec, Variable,
     DEFAULT_PERCENTILES,
 };
-use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required};
+use model::models::{HeadNeck4, HeadNeck4Parameters};
 use nalgebra::Vector4;
 use std::hint::black_box;
 use std::time::Duration;
@@ -27,8 +27,9 @@ use std::time::Duration;
 const HEAD_HELMET_KG: f64 = 4.24 + 2.04;
 
 /// The center helmet's parameters (module documentation), SI.
+#[allow(clippy::needless_update)]
 fn nominal() -> HeadNeck4Parameters {
-    HeadNeck4Parameters::from(HeadNeck4Required {
+    HeadNeck4Parameters {
         m_n: 1.06,
         m_h: HEAD_HELMET_KG,
         l_n: 0.05116,
@@ -45,7 +46,9 @@ fn nominal() -> HeadNeck4Parameters {
         beta_phi_n: 5.0,
         beta_phi_h: 2.0,
         g: 9.80665,
-    })
+        // Every value is given; the base sets any parameter added later with a default.
+        ..model::models::HeadNeck4Required {}.into()
+    }
 }
 
 fn normal(name: &str, mean: f64, sd: f64) -> Variable {

@@ -10,7 +10,7 @@ use criterion::{
     criterion_group, criterion_main, BenchmarkGroup, BenchmarkId, Criterion, Throughput,
 };
 use headneck_tests::lagrangian_input;
-use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, CATALOG};
+use model::models::{HeadNeck4, HeadNeck4Parameters, CATALOG};
 use model::{Base, Model, ParameterSet};
 use nalgebra::{SMatrix, SVector};
 use std::hint::black_box;
@@ -67,8 +67,9 @@ fn catalog_per_call(c: &mut Criterion) {
     g.finish();
 }
 
+#[allow(clippy::needless_update)]
 fn thesis_parameters() -> HeadNeck4Parameters {
-    HeadNeck4Required {
+    HeadNeck4Parameters {
         m_n: 1.06,
         m_h: 6.276,
         l_n: 0.051,
@@ -85,8 +86,9 @@ fn thesis_parameters() -> HeadNeck4Parameters {
         beta_phi_n: 20.0,
         beta_phi_h: 2.0,
         g: 9.81,
+        // Every value is given; the base sets any parameter added later with a default.
+        ..model::models::HeadNeck4Required {}.into()
     }
-    .into()
 }
 
 fn per_call(c: &mut Criterion) {

@@ -86,10 +86,13 @@ fn the_scan_finds_blocks_and_skips_other_macros() {
 
 /// Checks model `M`'s `DESCRIPTION` against its other constants and its parameter set
 /// (`defaults` is `<M>Parameters::DEFAULTS`, an inherent constant generic code cannot name),
-/// and that `from_values` and `write_values` invert each other. Returns the model's name.
+/// that `from_values` and `write_values` invert each other, and that the model runs on its
+/// declared defaults alone: they validate, and at the declared operating point the mass
+/// matrix is regular and every mode stable. Returns the model's name and natural frequencies
+/// there (Hz).
 fn description_agrees<M, const N: usize, const C: usize, const K: usize>(
     defaults: &[(&str, f64)],
-) -> &'static str
+) -> (&'static str, Vec<f64>)
 where
     M: model::Model<N, C, K>,
 {
@@ -130,7 +133,20 @@ where
     assert_eq!(out, values, "{}", M::NAME);
     assert!(M::Parameters::from_values(&values[1..]).is_none());
     assert!(M::Parameters::from_values(&[values.clone(), vec![1.0]].concat()).is_none());
-    M::NAME
+    // Every model of the catalog runs without a parameter file: every parameter defaults.
+    let values = d
+        .default_values()
+        .unwrap_or_else(|| panic!("{}: a parameter without a default", M::NAME));
+    let p = M::Parameters::from_values(&values).expect("one value per parameter");
+    assert!(p.validate().is_ok(), "{}: the defaults validate", M::NAME);
+    let q0 = nalgebra::SVector::<f64, N>::from_column_slice(&d.operating_point);
+    let rest = nalgebra::SVector::<f64, N>::zeros();
+    M::accelerations(&p, &q0, &rest, &model::Base::at_rest())
+        .unwrap_or_else(|e| panic!("{}: at its operating point: {e}", M::NAME));
+    let s = model::analysis::stability::stability(&M::linearize(&p, &q0), &M::COORDINATES)
+        .expect("the modes of the defaults");
+    assert!(s.is_stable(), "{}: {:?}", M::NAME, s.unstable);
+    (M::NAME, s.modes.frequencies_hz)
 }
 
 #[test]
@@ -146,8 +162,17 @@ fn every_description_agrees_with_its_model() {
         description_agrees::<Chain3, _, _, _>(chains::Chain3Parameters::DEFAULTS),
         description_agrees::<Chain4, _, _, _>(chains::Chain4Parameters::DEFAULTS),
     ];
+    let names: Vec<&str> = checked.iter().map(|c| c.0).collect();
     let listed: Vec<&str> = CATALOG.iter().map(|e| e.name).collect();
-    assert_eq!(checked, listed[..], "every catalog model is checked");
+    assert_eq!(names, listed, "every catalog model is checked");
+    // What chains.rs's module docs state of the chains' modes.
+    let hz = |name: &str| -> Vec<f64> {
+        let f = &checked.iter().find(|c| c.0 == name).unwrap().1;
+        f.iter().map(|x| (x * 100.0).round() / 100.0).collect()
+    };
+    assert_eq!(hz("Chain1"), [4.82, 6.29]);
+    let four = hz("Chain4");
+    assert_eq!((four[0], four[7]), (0.69, 22.03), "{four:?}");
 }
 
 /// The checked declarations' plain-data description (what a model loaded at run time is

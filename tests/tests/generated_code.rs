@@ -4,16 +4,15 @@
 
 use derivation::equality::SplitMix;
 use headneck_tests::{bind_state, build_model, State, HEAD_NECK4_SOURCE, THETA_H1_SOURCE};
-use model::models::{
-    HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, ThetaH1, ThetaH1Parameters, ThetaH1Required,
-};
+use model::models::{HeadNeck4, HeadNeck4Parameters, ThetaH1, ThetaH1Parameters};
 use model::{Base, Model, ParameterSet};
 use nalgebra::{SMatrix, SVector};
 
 type V4 = SVector<f64, 4>;
 
+#[allow(clippy::needless_update)]
 fn random_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
-    HeadNeck4Required {
+    HeadNeck4Parameters {
         m_n: rng.uniform(0.5, 2.0),
         m_h: rng.uniform(3.0, 7.0),
         l_n: rng.uniform(0.02, 0.08),
@@ -30,8 +29,9 @@ fn random_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
         beta_phi_n: rng.uniform(5.0, 50.0),
         beta_phi_h: rng.uniform(1.0, 10.0),
         g: 9.81,
+        // Every value is given; the base sets any parameter added later with a default.
+        ..model::models::HeadNeck4Required {}.into()
     }
-    .into()
 }
 
 fn random_state(rng: &mut SplitMix) -> (V4, V4, V4, Base<3>) {
@@ -286,14 +286,13 @@ fn outputs_are_the_head_cg_with_its_derivatives() {
 
 #[test]
 fn one_dof_model_is_the_thesis_theta_h_equation() {
-    let p: ThetaH1Parameters = ThetaH1Required {
+    let p = ThetaH1Parameters {
         m_h: 6.3,
         len_h: 0.05,
         i_yy_p: 0.03,
         beta_theta_h: 1.5,
         g: 9.81,
-    }
-    .into();
+    };
     let th0 = 0.3;
     let q0 = SVector::<f64, 1>::new(th0);
     let lin = ThetaH1::linearize(&p, &q0);

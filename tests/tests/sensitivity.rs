@@ -34,7 +34,7 @@ use model::analysis::sensitivity::{
     parameter_values, response_sensitivity, transmissibility_sensitivity, SensitivityError,
 };
 use model::analysis::statics::static_equilibrium;
-use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required, HeadNeck6};
+use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck6};
 use model::runtime::LinearSensitivity;
 use model::{lagrangian, Linearization, Model, ParameterSet};
 use nalgebra::{Complex, SVector};
@@ -72,8 +72,9 @@ lagrangian! {
 
 /// A HeadNeck4 point around the case study's sizes, springs stiff enough for a stable upright
 /// posture at every draw.
+#[allow(clippy::needless_update)]
 fn head_neck4_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
-    HeadNeck4Required {
+    HeadNeck4Parameters {
         m_n: rng.uniform(0.5, 2.0),
         m_h: rng.uniform(3.0, 7.0),
         l_n: rng.uniform(0.02, 0.08),
@@ -90,8 +91,9 @@ fn head_neck4_params(rng: &mut SplitMix) -> HeadNeck4Parameters {
         beta_phi_n: rng.uniform(5.0, 50.0),
         beta_phi_h: rng.uniform(1.0, 10.0),
         g: 9.81,
+        // Every value is given; the base sets any parameter added later with a default.
+        ..model::models::HeadNeck4Required {}.into()
     }
-    .into()
 }
 
 fn head_neck4_q0(rng: &mut SplitMix) -> SVector<f64, 4> {

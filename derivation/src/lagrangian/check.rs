@@ -157,12 +157,15 @@ pub struct Description {
     pub sensitivities: bool,
 }
 
-/// The first paragraph of doc comment lines (up to the first empty line), joined on one line.
+/// The first paragraph of doc comment lines (from the first non-empty line up to the next
+/// empty one), joined on one line; a block comment's lines count as lines.
 pub fn first_paragraph(lines: &[String]) -> String {
     lines
         .iter()
+        .flat_map(|l| l.lines())
+        .map(str::trim)
+        .skip_while(|l| l.is_empty())
         .take_while(|l| !l.is_empty())
-        .map(String::as_str)
         .collect::<Vec<_>>()
         .join(" ")
 }

@@ -186,13 +186,13 @@ mod tests {
 
     #[test]
     fn transmissibility_of_the_1dof_head_matches_the_closed_form_at_low_frequency() {
-        let p = crate::models::ThetaH1Parameters::from(crate::models::ThetaH1Required {
+        let p = crate::models::ThetaH1Parameters {
             m_h: 6.3,
             len_h: 0.04,
             i_yy_p: 0.03,
             beta_theta_h: 40.0,
             g: 9.81,
-        });
+        };
         let q0 = SVector::<f64, 1>::new(0.0);
         let lin = ThetaH1::linearize(&p, &q0);
         let out = ThetaH1::linearize_outputs(&p, &q0);

@@ -84,13 +84,13 @@ mod tests {
 
     #[test]
     fn inverted_pendulum_is_stable_only_above_the_gravity_stiffness() {
-        let mut p = ThetaH1Parameters::from(crate::models::ThetaH1Required {
+        let mut p = ThetaH1Parameters {
             m_h: 6.3,
             len_h: 0.04,
             i_yy_p: 0.03,
             beta_theta_h: 1.0,
             g: 9.81,
-        });
+        };
         let q0 = SVector::<f64, 1>::new(0.0);
         let gravity = p.m_h * p.g * p.len_h;
         let s = stability(&ThetaH1::linearize(&p, &q0), &ThetaH1::COORDINATES).unwrap();

@@ -18,6 +18,12 @@ lagrangian! {
     /// `m_H L_H^2`, so taking `I^P` about P would count it twice). `I^O` is likewise taken about
     /// the neck's own CG (the thesis sets the neck's inertia to zero). Gravity acts on the
     /// absolute heights of the two masses.
+    ///
+    /// Defaults: the center helmet of the case study (`thesis::study`): Table 5's
+    /// 50th-percentile aviator with Table 6's center helmet, under `thesis::case::Assumptions`'
+    /// defaults, the head spring tuned for head bobbing at 5 Hz, and the case's geometric
+    /// posture as the operating point (a test in `model/thesis` holds every value to the
+    /// thesis layer's computation).
     pub HeadNeck4 {
         coordinates {
             /// Neck flexion-extension: angle of the neck rod from the vertical (about y at O).
@@ -31,38 +37,79 @@ lagrangian! {
         }
         parameters {
             /// Neck point mass `m_N`.
-            m_n [kg] >= 0 tex "m_N",
+            ///
+            /// Default: Table 5's neck, 1.06 kg.
+            m_n [kg] >= 0 = 1.06 tex "m_N",
             /// Combined head and helmet mass `m_H`.
-            m_h [kg] > 0 tex "m_H",
+            ///
+            /// Default: Table 5's head (4.24 kg) with Table 6's center helmet (2.04 kg).
+            m_h [kg] > 0 = 6.28 tex "m_H",
             /// Distance `l_N` from O to the neck mass.
-            l_n [m] >= 0 tex "l_N",
+            ///
+            /// Default: Table 5's neck CG, (1.1, 0, 5.0) cm from O, projected on the rod O-P.
+            l_n [m] >= 0 = 0.05116123532519519 tex "l_N",
             /// Neck rod length `L_N`, from O to the head pivot P.
-            len_n [m] >= 0 tex "L_N",
+            ///
+            /// Default: Table 5's pivot P at (2.0, 0, 11.0) cm from O, sqrt(125) cm.
+            len_n [m] >= 0 = 0.11180339887498948 tex "L_N",
             /// Head rod length `L_H`, from P to the head/helmet CG.
-            len_h [m] >= 0 tex "L_H",
+            ///
+            /// Default: P to the CG of Table 5's head with Table 6's center helmet, whose
+            /// ear-canal reference point is at the assumed (1.4, 0, 12.7) cm
+            /// (`Assumptions::ear_canal_cm`).
+            len_h [m] >= 0 = 0.0338873167620593 tex "L_H",
             /// `I_yy^O`: inertia attached to the neck rate theta_N'.
-            i_yy_o [kg * m^2] >= 0 tex "I_{YY}^{O}",
+            ///
+            /// Default: Table 5's neck inertia about its CG, 21 kg·cm² (the thesis sets it to
+            /// zero; `Assumptions::neck_inertia` uses the data).
+            i_yy_o [kg * m^2] >= 0 = 0.0021000000000000003 tex "I_{YY}^{O}",
             /// `I_yz^O`: product of inertia coupling theta_N' and phi_N'.
-            i_yz_o [kg * m^2] tex "I_{YZ}^{O}",
+            ///
+            /// Default: 0 (Table 5 gives principal moments).
+            i_yz_o [kg * m^2] = 0 tex "I_{YZ}^{O}",
             /// `I_zz^O`: inertia attached to the neck rate phi_N'.
-            i_zz_o [kg * m^2] >= 0 tex "I_{ZZ}^{O}",
+            ///
+            /// Default: Table 5's neck inertia about its CG, 26 kg·cm² (as `i_yy_o`).
+            i_zz_o [kg * m^2] >= 0 = 0.0026000000000000003 tex "I_{ZZ}^{O}",
             /// `I_yy^P`: head/helmet inertia about its CG attached to theta_H'.
-            i_yy_p [kg * m^2] >= 0 tex "I_{YY}^{P}",
+            ///
+            /// Default: Table 5's head (about its CG) and Table 6's center helmet (its moments
+            /// about the ear canal moved to its CG) combined about the joint CG.
+            i_yy_p [kg * m^2] >= 0 = 0.028798560509554143 tex "I_{YY}^{P}",
             /// `I_yz^P`: head/helmet product of inertia coupling theta_H' and phi_H'.
-            i_yz_p [kg * m^2] tex "I_{YZ}^{P}",
+            ///
+            /// Default: 0 (the center helmet's CG is mid-sagittal).
+            i_yz_p [kg * m^2] = 0 tex "I_{YZ}^{P}",
             /// `I_zz^P`: head/helmet inertia about its CG attached to phi_H'.
-            i_zz_p [kg * m^2] >= 0 tex "I_{ZZ}^{P}",
+            ///
+            /// Default: the center helmet's combined inertia, as `i_yy_p`.
+            i_zz_p [kg * m^2] >= 0 = 0.04443773248407644 tex "I_{ZZ}^{P}",
             /// Neck flexion spring `beta_thetaN`.
-            beta_theta_n [N * m / rad] >= 0 tex r"\beta_{\theta N}",
+            ///
+            /// Default: `Assumptions::beta_theta_n`, 20 N·m/rad (the thesis gives none).
+            beta_theta_n [N * m / rad] >= 0 = 20 tex r"\beta_{\theta N}",
             /// Head flexion spring `beta_thetaH` (on theta_H - theta_N).
-            beta_theta_h [N * m / rad] >= 0 tex r"\beta_{\theta H}",
+            ///
+            /// Default: the spring that puts this model's head-bobbing mode at 5 Hz (Section
+            /// IV) for the center helmet at the geometric posture
+            /// (`thesis::study::tuned_case`).
+            beta_theta_h [N * m / rad] >= 0 = 13.544898849291974 tex r"\beta_{\theta H}",
             /// Neck axial-rotation spring `beta_phiN`.
-            beta_phi_n [N * m / rad] >= 0 tex r"\beta_{\phi N}",
+            ///
+            /// Default: `Assumptions::beta_phi_n`, 5 N·m/rad (the thesis gives none).
+            beta_phi_n [N * m / rad] >= 0 = 5 tex r"\beta_{\phi N}",
             /// Head axial-rotation spring `beta_phiH` (on phi_H - phi_N).
-            beta_phi_h [N * m / rad] >= 0 tex r"\beta_{\phi H}",
+            ///
+            /// Default: `Assumptions::beta_phi_h`, 2 N·m/rad (the thesis gives none).
+            beta_phi_h [N * m / rad] >= 0 = 2 tex r"\beta_{\phi H}",
             /// Gravitational acceleration.
-            g [m / s^2] >= 0,
+            ///
+            /// Default: standard gravity, 9.80665 m/s² (`Assumptions::gravity`).
+            g [m / s^2] >= 0 = 9.80665,
         }
+        // The center helmet's geometric posture: theta_N0 is the angle of O-P from the
+        // vertical, theta_H0 that of P-CG (phi_N0 = phi_H0 = 0: the CG is mid-sagittal).
+        operating_point { theta_n = 0.17985349979247828, theta_h = 0.022180982801775637 }
         excitation {
             /// Base displacement forward (face out).
             x [m],
@@ -88,9 +135,9 @@ lagrangian! {
         outputs {
             /// Absolute position of the head/helmet CG (its derivatives give the head's
             /// absolute velocity and acceleration).
-            head = r_h,
+            head [m] = r_h,
             /// Absolute position of the head pivot P.
-            pivot = r_p,
+            pivot [m] = r_p,
         }
     }
 }
@@ -100,8 +147,9 @@ impl HeadNeck4Parameters {
     /// neck and head with helmet, springs in N·m/rad, `g` = 9.81 m/s²), for tests and
     /// benchmarks that need a realistic model without going through Tables 5-6; the case
     /// study's own sets come from `thesis::case`.
+    #[allow(clippy::needless_update)]
     pub fn representative() -> Self {
-        HeadNeck4Required {
+        HeadNeck4Parameters {
             m_n: 1.06,
             m_h: 6.3,
             l_n: 0.051,
@@ -118,7 +166,8 @@ impl HeadNeck4Parameters {
             beta_phi_n: 20.0,
             beta_phi_h: 2.0,
             g: 9.81,
+            // Every value is given; the base sets any parameter added later with a default.
+            ..HeadNeck4Required {}.into()
         }
-        .into()
     }
 }

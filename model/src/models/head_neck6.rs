@@ -17,6 +17,13 @@ lagrangian! {
     /// in their body axes (products of inertia included); springs act on the neck angles and on
     /// the head-to-neck differences of all three angles; gravity and base excitation as in
     /// HeadNeck4.
+    ///
+    /// Defaults: the center helmet of the case study, as HeadNeck4's (Table 5's aviator with
+    /// Table 6's center helmet under `thesis::case::Assumptions`' defaults), with the inertias
+    /// in the segments' body axes at the geometric posture, the lateral springs equal to the
+    /// flexion springs (an isotropic joint, for lack of data), this model's own head spring for
+    /// head bobbing at 5 Hz, and the geometric posture as the operating point (a test in
+    /// `model/thesis` holds every value to the thesis layer's computation).
     pub HeadNeck6 {
         coordinates {
             /// Neck flexion-extension (about y).
@@ -34,54 +41,113 @@ lagrangian! {
         }
         parameters {
             /// Neck point mass.
-            m_n [kg] >= 0 tex "m_N",
+            ///
+            /// Default: Table 5's neck, 1.06 kg.
+            m_n [kg] >= 0 = 1.06 tex "m_N",
             /// Combined head and helmet mass.
-            m_h [kg] > 0 tex "m_H",
+            ///
+            /// Default: Table 5's head (4.24 kg) with Table 6's center helmet (2.04 kg).
+            m_h [kg] > 0 = 6.28 tex "m_H",
             /// Distance from O to the neck mass.
-            l_n [m] >= 0 tex "l_N",
+            ///
+            /// Default: Table 5's neck CG projected on the rod O-P, as HeadNeck4's `l_n`.
+            l_n [m] >= 0 = 0.05116123532519519 tex "l_N",
             /// Neck rod, O to P.
-            len_n [m] >= 0 tex "L_N",
+            ///
+            /// Default: Table 5's pivot P, as HeadNeck4's `len_n`.
+            len_n [m] >= 0 = 0.11180339887498948 tex "L_N",
             /// Head rod, P to the head/helmet CG.
-            len_h [m] >= 0 tex "L_H",
+            ///
+            /// Default: P to the center helmet's combined CG, as HeadNeck4's `len_h`.
+            len_h [m] >= 0 = 0.0338873167620593 tex "L_H",
             /// Neck inertia about its CG, body axes: I_xx.
-            i_xx_n [kg * m^2] >= 0,
+            ///
+            /// Default: Table 5's neck inertia (17, 21, 26 kg·cm² about its CG, used as
+            /// `Assumptions::neck_inertia` says) in the neck's body axes at the posture,
+            /// `R0^T I R0` with `R0 = Ry(theta_N0)`; so are the other neck inertias.
+            i_xx_n [kg * m^2] >= 0 = 0.0017288000000000002,
             /// Neck I_yy.
-            i_yy_n [kg * m^2] >= 0,
+            ///
+            /// Default: Table 5's 21 kg·cm² (a rotation about y leaves it).
+            i_yy_n [kg * m^2] >= 0 = 0.0021000000000000003,
             /// Neck I_zz.
-            i_zz_n [kg * m^2] >= 0,
+            ///
+            /// Default: Table 5's neck inertia in body axes, as `i_xx_n`.
+            i_zz_n [kg * m^2] >= 0 = 0.0025712,
             /// Neck product of inertia I_xy.
-            i_xy_n [kg * m^2],
+            ///
+            /// Default: 0 (the neck is mid-sagittal).
+            i_xy_n [kg * m^2] = 0,
             /// Neck I_xz.
-            i_xz_n [kg * m^2],
+            ///
+            /// Default: the product that the rotation to body axes brings, as `i_xx_n`.
+            i_xz_n [kg * m^2] = 0.0001584,
             /// Neck I_yz.
-            i_yz_n [kg * m^2],
+            ///
+            /// Default: 0 (the neck is mid-sagittal).
+            i_yz_n [kg * m^2] = 0,
             /// Head/helmet inertia about its CG, body axes: I_xx.
-            i_xx_h [kg * m^2] >= 0,
+            ///
+            /// Default: Table 5's head and Table 6's center helmet combined about the joint CG
+            /// (as HeadNeck4's `I^P`), in the head's body axes at the posture, `R0^T I R0` with
+            /// `R0 = Ry(theta_H0)`; so are the other head/helmet inertias.
+            i_xx_h [kg * m^2] >= 0 = 0.05547067579551172,
             /// Head/helmet I_yy.
-            i_yy_h [kg * m^2] >= 0,
+            ///
+            /// Default: the combined inertia, as HeadNeck4's `i_yy_p`.
+            i_yy_h [kg * m^2] >= 0 = 0.028798560509554143,
             /// Head/helmet I_zz.
-            i_zz_h [kg * m^2] >= 0,
+            ///
+            /// Default: the combined inertia in body axes, as `i_xx_h`.
+            i_zz_h [kg * m^2] >= 0 = 0.04442788471404243,
             /// Head/helmet I_xy.
-            i_xy_h [kg * m^2],
+            ///
+            /// Default: 0 (the center helmet's CG is mid-sagittal).
+            i_xy_h [kg * m^2] = 0,
             /// Head/helmet I_xz.
-            i_xz_h [kg * m^2],
+            ///
+            /// Default: the product that the rotation to body axes brings, as `i_xx_h`.
+            i_xz_h [kg * m^2] = 9.956954244350622e-5,
             /// Head/helmet I_yz.
-            i_yz_h [kg * m^2],
+            ///
+            /// Default: 0 (the center helmet's CG is mid-sagittal).
+            i_yz_h [kg * m^2] = 0,
             /// Neck flexion spring.
-            beta_theta_n [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_theta_n`, 20 N·m/rad (the thesis gives none).
+            beta_theta_n [N * m / rad] >= 0 = 20,
             /// Neck axial spring.
-            beta_phi_n [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_phi_n`, 5 N·m/rad (the thesis gives none).
+            beta_phi_n [N * m / rad] >= 0 = 5,
             /// Neck lateral-bending spring.
-            beta_psi_n [N * m / rad] >= 0,
+            ///
+            /// Default: the neck flexion spring, 20 N·m/rad (an isotropic joint, for lack of
+            /// data).
+            beta_psi_n [N * m / rad] >= 0 = 20,
             /// Head flexion spring (on theta_H - theta_N).
-            beta_theta_h [N * m / rad] >= 0,
+            ///
+            /// Default: the spring that puts this model's head-bobbing mode at 5 Hz (Section
+            /// IV) for the center helmet at the geometric posture
+            /// (`thesis::study::tuned_case`).
+            beta_theta_h [N * m / rad] >= 0 = 13.544898849299548,
             /// Head axial spring (on phi_H - phi_N).
-            beta_phi_h [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_phi_h`, 2 N·m/rad (the thesis gives none).
+            beta_phi_h [N * m / rad] >= 0 = 2,
             /// Head lateral-bending spring (on psi_H - psi_N).
-            beta_psi_h [N * m / rad] >= 0,
+            ///
+            /// Default: the head flexion spring (an isotropic joint, for lack of data).
+            beta_psi_h [N * m / rad] >= 0 = 13.544898849299548,
             /// Gravitational acceleration.
-            g [m / s^2] >= 0,
+            ///
+            /// Default: standard gravity, 9.80665 m/s² (`Assumptions::gravity`).
+            g [m / s^2] >= 0 = 9.80665,
         }
+        // The center helmet's geometric posture: theta_N0 is the angle of O-P from the
+        // vertical, theta_H0 that of P-CG; the mid-sagittal CG needs no azimuth and no lateral
+        // angle.
+        operating_point { theta_n = 0.17985349979247828, theta_h = 0.022180982801775637 }
         excitation {
             /// Base displacement forward.
             x [m],
@@ -112,9 +178,9 @@ lagrangian! {
         generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG.
-            head = r_h,
+            head [m] = r_h,
             /// Absolute position of the head pivot P.
-            pivot = r_p,
+            pivot [m] = r_p,
         }
     }
 }
@@ -124,6 +190,11 @@ lagrangian! {
     /// exact kinematics (orientation `Rz(phi) Ry(theta)`, angular velocity from it, full inertia
     /// tensors). HeadNeck6 reduces to this model when psi_N = psi_H = 0 are held (tested); its
     /// difference from HeadNeck4 is the thesis's simplified angular velocity (0, theta', phi').
+    ///
+    /// Defaults: HeadNeck6's center helmet without the lateral springs, with this model's own
+    /// head spring for head bobbing at 5 Hz (`thesis::helmet_study::
+    /// head_neck4_exact_beta_for_frequency`) and the geometric posture as the operating point
+    /// (a test in `model/thesis` holds every value to the thesis layer's computation).
     pub HeadNeck4Exact {
         coordinates {
             /// Neck flexion-extension.
@@ -137,50 +208,101 @@ lagrangian! {
         }
         parameters {
             /// Neck point mass.
-            m_n [kg] >= 0 tex "m_N",
+            ///
+            /// Default: Table 5's neck, 1.06 kg.
+            m_n [kg] >= 0 = 1.06 tex "m_N",
             /// Combined head and helmet mass.
-            m_h [kg] > 0 tex "m_H",
+            ///
+            /// Default: Table 5's head (4.24 kg) with Table 6's center helmet (2.04 kg).
+            m_h [kg] > 0 = 6.28 tex "m_H",
             /// Distance from O to the neck mass.
-            l_n [m] >= 0 tex "l_N",
+            ///
+            /// Default: as HeadNeck4's `l_n`.
+            l_n [m] >= 0 = 0.05116123532519519 tex "l_N",
             /// Neck rod.
-            len_n [m] >= 0 tex "L_N",
+            ///
+            /// Default: as HeadNeck4's `len_n`.
+            len_n [m] >= 0 = 0.11180339887498948 tex "L_N",
             /// Head rod.
-            len_h [m] >= 0 tex "L_H",
+            ///
+            /// Default: as HeadNeck4's `len_h`.
+            len_h [m] >= 0 = 0.0338873167620593 tex "L_H",
             /// Neck I_xx (body axes, about the CG).
-            i_xx_n [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's `i_xx_n` (Table 5's neck in body axes at the posture);
+            /// so are the other inertias HeadNeck6's.
+            i_xx_n [kg * m^2] >= 0 = 0.0017288000000000002,
             /// Neck I_yy.
-            i_yy_n [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's.
+            i_yy_n [kg * m^2] >= 0 = 0.0021000000000000003,
             /// Neck I_zz.
-            i_zz_n [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's.
+            i_zz_n [kg * m^2] >= 0 = 0.0025712,
             /// Neck I_xy.
-            i_xy_n [kg * m^2],
+            ///
+            /// Default: 0, as HeadNeck6's.
+            i_xy_n [kg * m^2] = 0,
             /// Neck I_xz.
-            i_xz_n [kg * m^2],
+            ///
+            /// Default: as HeadNeck6's.
+            i_xz_n [kg * m^2] = 0.0001584,
             /// Neck I_yz.
-            i_yz_n [kg * m^2],
+            ///
+            /// Default: 0, as HeadNeck6's.
+            i_yz_n [kg * m^2] = 0,
             /// Head/helmet I_xx.
-            i_xx_h [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's `i_xx_h` (the center helmet combined, in body axes at
+            /// the posture).
+            i_xx_h [kg * m^2] >= 0 = 0.05547067579551172,
             /// Head/helmet I_yy.
-            i_yy_h [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's.
+            i_yy_h [kg * m^2] >= 0 = 0.028798560509554143,
             /// Head/helmet I_zz.
-            i_zz_h [kg * m^2] >= 0,
+            ///
+            /// Default: as HeadNeck6's.
+            i_zz_h [kg * m^2] >= 0 = 0.04442788471404243,
             /// Head/helmet I_xy.
-            i_xy_h [kg * m^2],
+            ///
+            /// Default: 0, as HeadNeck6's.
+            i_xy_h [kg * m^2] = 0,
             /// Head/helmet I_xz.
-            i_xz_h [kg * m^2],
+            ///
+            /// Default: as HeadNeck6's.
+            i_xz_h [kg * m^2] = 9.956954244350622e-5,
             /// Head/helmet I_yz.
-            i_yz_h [kg * m^2],
+            ///
+            /// Default: 0, as HeadNeck6's.
+            i_yz_h [kg * m^2] = 0,
             /// Neck flexion spring.
-            beta_theta_n [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_theta_n`, 20 N·m/rad (the thesis gives none).
+            beta_theta_n [N * m / rad] >= 0 = 20,
             /// Neck axial spring.
-            beta_phi_n [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_phi_n`, 5 N·m/rad (the thesis gives none).
+            beta_phi_n [N * m / rad] >= 0 = 5,
             /// Head flexion spring.
-            beta_theta_h [N * m / rad] >= 0,
+            ///
+            /// Default: the spring that puts this model's head-bobbing mode at 5 Hz for the
+            /// center helmet at the geometric posture. It comes out equal, to the last bit, to
+            /// HeadNeck4's: in the mid-sagittal posture the two models differ only in the phi
+            /// motion, which the head-bobbing mode does not involve.
+            beta_theta_h [N * m / rad] >= 0 = 13.544898849291974,
             /// Head axial spring.
-            beta_phi_h [N * m / rad] >= 0,
+            ///
+            /// Default: `Assumptions::beta_phi_h`, 2 N·m/rad (the thesis gives none).
+            beta_phi_h [N * m / rad] >= 0 = 2,
             /// Gravitational acceleration.
-            g [m / s^2] >= 0,
+            ///
+            /// Default: standard gravity, 9.80665 m/s² (`Assumptions::gravity`).
+            g [m / s^2] >= 0 = 9.80665,
         }
+        // The center helmet's geometric posture, as HeadNeck4's.
+        operating_point { theta_n = 0.17985349979247828, theta_h = 0.022180982801775637 }
         excitation { x [m], y [m], z [m] }
         let base = [x, y, z];
         let rot_n = rot_z(phi_n) * rot_y(theta_n);
@@ -203,7 +325,7 @@ lagrangian! {
         generate { sensitivities }
         outputs {
             /// Absolute position of the head/helmet CG.
-            head = r_h,
+            head [m] = r_h,
         }
     }
 }

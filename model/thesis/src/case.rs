@@ -199,10 +199,11 @@ impl CaseProperties {
     /// combined inertia about the combined CG (the reading that ONEEQ.FOR's
     /// `A22 = MH*LH**2 + IYYP` implies), `I^O` the neck's about its CG; products of inertia
     /// enter as `I_yz = -(tensor)_yz`.
+    #[allow(clippy::needless_update)]
     pub fn head_neck4(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck4Parameters {
         let ip = &self.head_helmet.inertia_cg;
         let io = &self.neck_inertia;
-        HeadNeck4Parameters::from(model::models::HeadNeck4Required {
+        HeadNeck4Parameters {
             m_n: self.m_n,
             m_h: self.head_helmet.mass,
             l_n: self.l_n,
@@ -219,18 +220,23 @@ impl CaseProperties {
             beta_phi_n: a.beta_phi_n,
             beta_phi_h: a.beta_phi_h,
             g: a.gravity,
-        })
+            // Every value is given; the base sets any parameter added later with a default.
+            ..model::models::HeadNeck4Required {}.into()
+        }
     }
 
     /// ThetaH1 parameters (the 1-DOF model of Section III) with spring `beta_theta_h` (N·m/rad).
+    #[allow(clippy::needless_update)]
     pub fn theta_h1(&self, beta_theta_h: f64, a: &Assumptions) -> ThetaH1Parameters {
-        ThetaH1Parameters::from(model::models::ThetaH1Required {
+        ThetaH1Parameters {
             m_h: self.head_helmet.mass,
             len_h: self.len_h,
             i_yy_p: self.head_helmet.inertia_cg[(1, 1)],
             beta_theta_h,
             g: a.gravity,
-        })
+            // Every value is given; the base sets any parameter added later with a default.
+            ..model::models::ThetaH1Required {}.into()
+        }
     }
 
     /// The geometric operating point of HeadNeck6, `(theta_N0, phi_N0, psi_N0, theta_H0,
@@ -270,9 +276,10 @@ impl CaseProperties {
     /// HeadNeck6 parameters: the inertias in body axes, the lateral springs equal to the
     /// flexion springs (an isotropic joint, for lack of data: `beta_psiN = beta_thetaN`,
     /// `beta_psiH = beta_thetaH`).
+    #[allow(clippy::needless_update)]
     pub fn head_neck6(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck6Parameters {
         let (n, h) = self.body_inertias();
-        HeadNeck6Parameters::from(model::models::HeadNeck6Required {
+        HeadNeck6Parameters {
             m_n: self.m_n,
             m_h: self.head_helmet.mass,
             l_n: self.l_n,
@@ -297,13 +304,16 @@ impl CaseProperties {
             beta_phi_h: a.beta_phi_h,
             beta_psi_h: beta_theta_h,
             g: a.gravity,
-        })
+            // Every value is given; the base sets any parameter added later with a default.
+            ..model::models::HeadNeck6Required {}.into()
+        }
     }
 
     /// HeadNeck4Exact parameters (HeadNeck6's without the lateral springs).
+    #[allow(clippy::needless_update)]
     pub fn head_neck4_exact(&self, beta_theta_h: f64, a: &Assumptions) -> HeadNeck4ExactParameters {
         let p = self.head_neck6(beta_theta_h, a);
-        HeadNeck4ExactParameters::from(model::models::HeadNeck4ExactRequired {
+        HeadNeck4ExactParameters {
             m_n: p.m_n,
             m_h: p.m_h,
             l_n: p.l_n,
@@ -326,10 +336,13 @@ impl CaseProperties {
             beta_theta_h: p.beta_theta_h,
             beta_phi_h: p.beta_phi_h,
             g: p.g,
-        })
+            // Every value is given; the base sets any parameter added later with a default.
+            ..model::models::HeadNeck4ExactRequired {}.into()
+        }
     }
 
-    /// The geometric operating point `(theta_N0, phi_N0, theta_H0, phi_H0)` of HeadNeck4.
+    /// The geometric operating point `(theta_N0, phi_N0, theta_H0, phi_H0)` of HeadNeck4 (and of
+    /// HeadNeck4Exact, whose `Rz(phi) Ry(theta)` points a rod along the same spherical angles).
     pub fn operating_point(&self) -> SVector<f64, 4> {
         SVector::<f64, 4>::new(self.theta_n0, 0.0, self.theta_h0, self.phi_h0)
     }

@@ -24,6 +24,9 @@ use model::analysis::simulate::SimulationError;
 use model::analysis::stability::{stability, Stability, UnstableMode};
 use model::analysis::statics::static_equilibrium;
 use model::analysis::AnalysisError;
+use model::models::HeadNeck4Exact;
+use model::Model;
+use nalgebra::SVector;
 
 pub use crate::study::model::ModelKind;
 
@@ -198,21 +201,37 @@ impl ModelVisitor for ModesAt<'_> {
         M: CaseModel<N, C, K>,
     {
         let params = M::parameters(self.p, self.beta, self.a);
-        let mut q0 = M::operating_point(self.p);
-        if self.op == OperatingPointKind::Equilibrium {
-            q0 = static_equilibrium::<M, N, C, K>(&params, q0)
-                .map_err(|e| StudyError::Statics(e.into()))?
-                .q;
-        }
-        let s = stability(&M::linearize(&params, &q0), &M::COORDINATES)
-            .map_err(StudyError::Analysis)?;
-        Ok(modal_point(
+        modes_of::<M, N, C, K>(
+            &params,
+            M::operating_point(self.p),
+            self.op,
             self.beta,
-            q0.as_slice().to_vec(),
-            s,
             &M::bobbing_weights(),
-        ))
+        )
     }
+}
+
+/// The modes of any model `M` with parameters `params` (at spring `beta`, N·m/rad) about the
+/// geometric posture `q0`, or about the static equilibrium found from it; head bobbing is the
+/// mode with the largest `weights`-combination of coordinates (see [`ModalPoint::bobbing`]).
+fn modes_of<M, const N: usize, const C: usize, const K: usize>(
+    params: &M::Parameters,
+    q0: SVector<f64, N>,
+    op: OperatingPointKind,
+    beta: f64,
+    weights: &[f64],
+) -> Result<ModalPoint, StudyError>
+where
+    M: Model<N, C, K>,
+{
+    let mut q0 = q0;
+    if op == OperatingPointKind::Equilibrium {
+        q0 = static_equilibrium::<M, N, C, K>(params, q0)
+            .map_err(|e| StudyError::Statics(e.into()))?
+            .q;
+    }
+    let s = stability(&M::linearize(params, &q0), &M::COORDINATES).map_err(StudyError::Analysis)?;
+    Ok(modal_point(beta, q0.as_slice().to_vec(), s, weights))
 }
 
 /// The smallest `beta` (N·m/rad) for which the geometric operating point is stable (bisection
@@ -222,9 +241,12 @@ pub fn stability_threshold(
     kind: ModelKind,
     a: &Assumptions,
 ) -> Result<f64, StudyError> {
-    let stable = |b: f64| -> Result<bool, StudyError> {
-        Ok(modes_at(p, kind, OperatingPointKind::Geometric, b, a)?.is_stable())
-    };
+    threshold_by(|b| modes_at(p, kind, OperatingPointKind::Geometric, b, a))
+}
+
+/// [`stability_threshold`] over the modes at each spring constant that `modes` gives.
+fn threshold_by(modes: impl Fn(f64) -> Result<ModalPoint, StudyError>) -> Result<f64, StudyError> {
+    let stable = |b: f64| -> Result<bool, StudyError> { Ok(modes(b)?.is_stable()) };
     let mut hi = 1.0;
     while !stable(hi)? {
         hi *= 2.0;
@@ -263,17 +285,49 @@ pub fn beta_for_frequency(
     target_hz: f64,
     a: &Assumptions,
 ) -> Result<ModalPoint, StudyError> {
+    beta_by(target_hz, |b| {
+        modes_at(p, kind, OperatingPointKind::Geometric, b, a)
+    })
+}
+
+/// [`beta_for_frequency`] for HeadNeck4Exact, the thesis's four coordinates with HeadNeck6's
+/// exact kinematics: a catalog model, but not one of the study's [`ModelKind`]s. Its
+/// parameters are [`CaseProperties::head_neck4_exact`]'s, its geometric operating point
+/// HeadNeck4's ([`CaseProperties::operating_point`]: `Rz(phi) Ry(theta)` points a rod along
+/// the same spherical angles), and head bobbing is, as for HeadNeck4, the mode of largest
+/// `theta_H - theta_N`.
+pub fn head_neck4_exact_beta_for_frequency(
+    p: &CaseProperties,
+    target_hz: f64,
+    a: &Assumptions,
+) -> Result<ModalPoint, StudyError> {
+    let mut weights = [0.0; 4];
+    weights[HeadNeck4Exact::Q_THETA_H] = 1.0;
+    weights[HeadNeck4Exact::Q_THETA_N] = -1.0;
+    beta_by(target_hz, |b| {
+        modes_of::<HeadNeck4Exact, 4, 3, 3>(
+            &p.head_neck4_exact(b, a),
+            p.operating_point(),
+            OperatingPointKind::Geometric,
+            b,
+            &weights,
+        )
+    })
+}
+
+/// [`beta_for_frequency`] over the modes (geometric operating point) at each spring constant
+/// that `modes` gives.
+fn beta_by(
+    target_hz: f64,
+    modes: impl Fn(f64) -> Result<ModalPoint, StudyError>,
+) -> Result<ModalPoint, StudyError> {
     if !(target_hz.is_finite() && target_hz > 0.0) {
         return Err(StudyError::NotFound(format!(
             "invalid target frequency {target_hz} Hz"
         )));
     }
-    let lo0 = stability_threshold(p, kind, a)?;
-    let freq = |b: f64| -> Result<f64, StudyError> {
-        Ok(modes_at(p, kind, OperatingPointKind::Geometric, b, a)?
-            .bobbing
-            .map_or(0.0, |m| m.1))
-    };
+    let lo0 = threshold_by(&modes)?;
+    let freq = |b: f64| -> Result<f64, StudyError> { Ok(modes(b)?.bobbing.map_or(0.0, |m| m.1)) };
     let mut lo = lo0 * (1.0 + 1e-9) + 1e-12;
     let mut hi = lo.max(1.0) * 2.0;
     while freq(hi)? < target_hz {
@@ -301,7 +355,7 @@ pub fn beta_for_frequency(
             break;
         }
     }
-    let point = modes_at(p, kind, OperatingPointKind::Geometric, 0.5 * (lo + hi), a)?;
+    let point = modes(0.5 * (lo + hi))?;
     match point.bobbing {
         Some((_, f)) if (f - target_hz).abs() <= 1e-6 * target_hz => Ok(point),
         other => Err(StudyError::NotFound(format!(

@@ -17,7 +17,7 @@
 //! use nalgebra::SVector;
 //!
 //! // Upright head on a stiff flexion spring (natural frequency about 5 Hz).
-//! let p = ThetaH1Parameters::from(model::models::ThetaH1Required { m_h: 6.3, len_h: 0.045, i_yy_p: 0.035, beta_theta_h: 50.0, g: 9.81 });
+//! let p = ThetaH1Parameters { m_h: 6.3, len_h: 0.045, i_yy_p: 0.035, beta_theta_h: 50.0, g: 9.81 };
 //! // Base x: a 1 Hz sine of 1 cm amplitude; base z at rest.
 //! let base = BaseMotion { channels: [Channel::sine(0.01, 1.0, 0.0)?, Channel::Zero] };
 //! let opts = SimulationOptions { t_end: 2.0, ..SimulationOptions::default() };
@@ -54,13 +54,13 @@ mod test_support {
 
     /// Upright is the equilibrium: beta = 50 > m g L = 2.78 N m/rad.
     pub fn theta_h1() -> ThetaH1Parameters {
-        ThetaH1Parameters::from(crate::models::ThetaH1Required {
+        ThetaH1Parameters {
             m_h: 6.3,
             len_h: 0.045,
             i_yy_p: 0.035,
             beta_theta_h: 50.0,
             g: 9.81,
-        })
+        }
     }
 
     pub fn opts(t_end: f64) -> SimulationOptions {

@@ -156,16 +156,16 @@ mod tests {
     use super::*;
     use crate::analysis::frf::{frequency_response, Response};
     use crate::analysis::stability::stability;
-    use crate::models::{ThetaH1, ThetaH1Parameters, ThetaH1Required};
+    use crate::models::{ThetaH1, ThetaH1Parameters};
 
     fn one_dof(beta: f64) -> ThetaH1Parameters {
-        ThetaH1Parameters::from(ThetaH1Required {
+        ThetaH1Parameters {
             m_h: 6.3,
             len_h: 0.04,
             i_yy_p: 0.03,
             beta_theta_h: beta,
             g: 9.81,
-        })
+        }
     }
 
     #[test]
