@@ -38,6 +38,7 @@ pub mod analysis;
 pub mod dynamic;
 pub mod models;
 pub mod runtime;
+pub mod study;
 pub mod units;
 
 pub use model_macros::lagrangian;

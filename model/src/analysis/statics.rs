@@ -172,6 +172,7 @@ pub fn static_equilibrium_dyn(
 mod tests {
     use super::*;
     use crate::models::{HeadNeck4, HeadNeck4Parameters};
+    use crate::Base;
 
     crate::lagrangian! {
         /// A pendulum on a torsion spring of neutral angle `theta0`: the static equation is

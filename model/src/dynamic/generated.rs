@@ -16,32 +16,46 @@ use crate::runtime::LinearSensitivity;
 use crate::{Base, Description, Energy, Model, ModelError, ParameterSet};
 
 /// A generated model `M` with sensitivities (`generate { sensitivities }`) as a [`DynModel`]:
-/// `Generated::<HeadNeck4, 4, 3, 6, { HeadNeck4::PARAMETER_COUNT }>::new()`.
-pub struct Generated<M, const N: usize, const C: usize, const K: usize, const P: usize>(
-    PhantomData<fn() -> M>,
-);
+/// `Generated::<HeadNeck4, 4, 3, 6, { HeadNeck4::PARAMETER_COUNT }>::new()`. It holds the
+/// model's description (borrowed data) and nothing else; `new` is `const`, so a wrapper can
+/// be a `static`.
+pub struct Generated<M, const N: usize, const C: usize, const K: usize, const P: usize> {
+    description: Description,
+    model: PhantomData<fn() -> M>,
+}
 
 /// A generated model `M` declared without `generate { sensitivities }` as a [`DynModel`]; its
 /// sensitivity functions return [`ModelError::Invalid`].
-pub struct GeneratedWithoutSensitivities<M, const N: usize, const C: usize, const K: usize>(
-    PhantomData<fn() -> M>,
-);
+pub struct GeneratedWithoutSensitivities<M, const N: usize, const C: usize, const K: usize> {
+    description: Description,
+    model: PhantomData<fn() -> M>,
+}
 
-impl<M, const N: usize, const C: usize, const K: usize, const P: usize> Generated<M, N, C, K, P> {
-    /// The wrapper (zero-sized).
+impl<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize, const P: usize>
+    Generated<M, N, C, K, P>
+{
+    /// The wrapper of `M`.
     pub const fn new() -> Self {
-        Generated(PhantomData)
+        Generated {
+            description: M::DESCRIPTION,
+            model: PhantomData,
+        }
     }
 }
 
-impl<M, const N: usize, const C: usize, const K: usize> GeneratedWithoutSensitivities<M, N, C, K> {
-    /// The wrapper (zero-sized).
+impl<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize>
+    GeneratedWithoutSensitivities<M, N, C, K>
+{
+    /// The wrapper of `M`.
     pub const fn new() -> Self {
-        GeneratedWithoutSensitivities(PhantomData)
+        GeneratedWithoutSensitivities {
+            description: M::DESCRIPTION,
+            model: PhantomData,
+        }
     }
 }
 
-impl<M, const N: usize, const C: usize, const K: usize, const P: usize> Default
+impl<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize, const P: usize> Default
     for Generated<M, N, C, K, P>
 {
     fn default() -> Self {
@@ -49,7 +63,7 @@ impl<M, const N: usize, const C: usize, const K: usize, const P: usize> Default
     }
 }
 
-impl<M, const N: usize, const C: usize, const K: usize> Default
+impl<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize> Default
     for GeneratedWithoutSensitivities<M, N, C, K>
 {
     fn default() -> Self {
@@ -83,7 +97,11 @@ fn parameters<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize>
 ) -> Result<M::Parameters, ModelError> {
     check_len("parameters", p, M::Parameters::NAMES.len())?;
     M::Parameters::from_values(p).ok_or_else(|| {
-        ModelError::Invalid(format!("parameters: {} values do not fit {}", p.len(), M::NAME))
+        ModelError::Invalid(format!(
+            "parameters: {} values do not fit {}",
+            p.len(),
+            M::NAME
+        ))
     })
 }
 
@@ -107,7 +125,7 @@ fn base<const C: usize>(b: &DynBase) -> Result<Base<C>, ModelError> {
 macro_rules! forward {
     () => {
         fn description(&self) -> &Description {
-            &M::DESCRIPTION
+            &self.description
         }
 
         fn equations(&self) -> Equations<'_> {
@@ -161,7 +179,13 @@ macro_rules! forward {
             Ok(DVector::from_column_slice(r.as_slice()))
         }
 
-        fn energy(&self, p: &[f64], q: &[f64], qd: &[f64], b: &DynBase) -> Result<Energy, ModelError> {
+        fn energy(
+            &self,
+            p: &[f64],
+            q: &[f64],
+            qd: &[f64],
+            b: &DynBase,
+        ) -> Result<Energy, ModelError> {
             Ok(M::energy(
                 &parameters::<M, N, C, K>(p)?,
                 &vector::<N>("q", q)?,
@@ -193,7 +217,11 @@ macro_rules! forward {
             Ok(DynOutputs::from(&o))
         }
 
-        fn linearize_outputs(&self, p: &[f64], q0: &[f64]) -> Result<DynOutputLinearization, ModelError> {
+        fn linearize_outputs(
+            &self,
+            p: &[f64],
+            q0: &[f64],
+        ) -> Result<DynOutputLinearization, ModelError> {
             let o = M::linearize_outputs(&parameters::<M, N, C, K>(p)?, &vector::<N>("q0", q0)?);
             Ok(DynOutputLinearization::from(&o))
         }
@@ -230,7 +258,10 @@ where
     ) -> Result<(DynLinearization, Vec<DynLinearization>), ModelError> {
         let (lin, d) =
             M::linearize_with_sensitivities(&parameters::<M, N, C, K>(p)?, &vector::<N>("q0", q0)?);
-        Ok((DynLinearization::from(&lin), d.iter().map(DynLinearization::from).collect()))
+        Ok((
+            DynLinearization::from(&lin),
+            d.iter().map(DynLinearization::from).collect(),
+        ))
     }
 
     fn linearize_outputs_with_sensitivities(

@@ -56,7 +56,13 @@ pub trait DynModel: Send + Sync {
         base: &DynBase,
     ) -> Result<DVector<f64>, ModelError>;
     /// Kinetic and potential energy and the Rayleigh dissipation function.
-    fn energy(&self, p: &[f64], q: &[f64], qd: &[f64], base: &DynBase) -> Result<Energy, ModelError>;
+    fn energy(
+        &self,
+        p: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        base: &DynBase,
+    ) -> Result<Energy, ModelError>;
     /// Jacobian linearization about `q0` with the base at rest.
     fn linearize(&self, p: &[f64], q0: &[f64]) -> Result<DynLinearization, ModelError>;
     /// Output values and their first two time derivatives.
@@ -69,7 +75,11 @@ pub trait DynModel: Send + Sync {
         base: &DynBase,
     ) -> Result<DynOutputs, ModelError>;
     /// Jacobians of the outputs' accelerations (and positions) about `q0`.
-    fn linearize_outputs(&self, p: &[f64], q0: &[f64]) -> Result<DynOutputLinearization, ModelError>;
+    fn linearize_outputs(
+        &self,
+        p: &[f64],
+        q0: &[f64],
+    ) -> Result<DynOutputLinearization, ModelError>;
     /// The linearization about `q0` and its partial derivatives in every parameter
     /// (see [`crate::runtime::LinearSensitivity`]); [`ModelError::Invalid`] for a generated
     /// model declared without `generate { sensitivities }`.
@@ -158,8 +168,8 @@ pub trait DynModel: Send + Sync {
                 Some("must be finite")
             } else {
                 match d.bound {
-                    ParameterBound::Positive if !(value > 0.0) => Some("must be > 0"),
-                    ParameterBound::NonNegative if !(value >= 0.0) => Some("must be >= 0"),
+                    ParameterBound::Positive if value <= 0.0 => Some("must be > 0"),
+                    ParameterBound::NonNegative if value < 0.0 => Some("must be >= 0"),
                     _ => None,
                 }
             };
@@ -176,15 +186,24 @@ pub trait DynModel: Send + Sync {
 
     /// The index of the coordinate named `name`.
     fn coordinate_index(&self, name: &str) -> Option<usize> {
-        self.description().coordinates.iter().position(|d| d.name == name)
+        self.description()
+            .coordinates
+            .iter()
+            .position(|d| d.name == name)
     }
     /// The index of the excitation channel named `name`.
     fn channel_index(&self, name: &str) -> Option<usize> {
-        self.description().channels.iter().position(|d| d.name == name)
+        self.description()
+            .channels
+            .iter()
+            .position(|d| d.name == name)
     }
     /// The index of the output channel named `name` (`head.x`).
     fn output_index(&self, name: &str) -> Option<usize> {
-        self.description().outputs.iter().position(|d| d.name == name)
+        self.description()
+            .outputs
+            .iter()
+            .position(|d| d.name == name)
     }
     /// The index of the parameter named `name`.
     fn parameter_index(&self, name: &str) -> Option<usize> {
@@ -192,7 +211,11 @@ pub trait DynModel: Send + Sync {
     }
     /// The coordinate names, in equation order.
     fn coordinate_names(&self) -> Vec<&str> {
-        self.description().coordinates.iter().map(|d| &*d.name).collect()
+        self.description()
+            .coordinates
+            .iter()
+            .map(|d| &*d.name)
+            .collect()
     }
 }
 

@@ -330,7 +330,13 @@ impl<const C: usize> BaseMotion<C> {
             time: t,
             ..Base::at_rest()
         };
-        fill(&self.channels, t, &mut b.position, &mut b.velocity, &mut b.acceleration);
+        fill(
+            &self.channels,
+            t,
+            &mut b.position,
+            &mut b.velocity,
+            &mut b.acceleration,
+        );
         b
     }
 
@@ -363,7 +369,13 @@ impl DynBaseMotion {
     pub fn at(&self, t: f64) -> DynBase {
         let mut b = DynBase::at_rest(self.channels.len());
         b.time = t;
-        fill(&self.channels, t, &mut b.position, &mut b.velocity, &mut b.acceleration);
+        fill(
+            &self.channels,
+            t,
+            &mut b.position,
+            &mut b.velocity,
+            &mut b.acceleration,
+        );
         b
     }
 
@@ -388,7 +400,13 @@ fn validate_channels(channels: &[Channel]) -> Result<(), SimulationError> {
     Ok(())
 }
 
-fn fill(channels: &[Channel], t: f64, position: &mut [f64], velocity: &mut [f64], acceleration: &mut [f64]) {
+fn fill(
+    channels: &[Channel],
+    t: f64,
+    position: &mut [f64],
+    velocity: &mut [f64],
+    acceleration: &mut [f64],
+) {
     for (i, c) in channels.iter().enumerate() {
         let (x, v, a) = c.at(t);
         position[i] = x;

@@ -91,7 +91,12 @@ macro_rules! trajectory_methods {
 
         fn from_samples<S>(samples: S, capacity: usize, stats: SolverStats) -> Self
         where
-            S: IntoIterator<Item = (f64, Sample<Self::Vector, Self::Outputs>)>,
+            S: IntoIterator<
+                Item = (
+                    f64,
+                    Sample<<Self as TrajectoryTypes>::Vector, <Self as TrajectoryTypes>::Outputs>,
+                ),
+            >,
         {
             let mut t = Self {
                 time: Vec::with_capacity(capacity),
@@ -327,7 +332,8 @@ where
             }
         };
     }
-    let (samples, stats) = fixed!(1 => 2, 2 => 4, 3 => 6, 4 => 8, 5 => 10, 6 => 12, 7 => 14, 8 => 16)?;
+    let (samples, stats) =
+        fixed!(1 => 2, 2 => 4, 3 => 6, 4 => 8, 5 => 10, 6 => 12, 7 => 14, 8 => 16)?;
     let count = samples.len();
     Ok(Trajectory::from_samples(samples, count, stats))
 }
@@ -342,7 +348,9 @@ pub fn simulate_dyn(
     base: &DynBaseMotion,
     opts: &SimulationOptions,
 ) -> Result<DynTrajectory, SimulationError> {
-    model.validate(p).map_err(SimulationError::InvalidParameters)?;
+    model
+        .validate(p)
+        .map_err(SimulationError::InvalidParameters)?;
     let n = model.dof();
     for (what, v) in [("q0", q0), ("qd0", qd0)] {
         if v.len() != n {

@@ -74,7 +74,13 @@ where
     let frf = frequency_response(&lin, &c, &request.grid_hz).map_err(failed)?;
     let t = needs_outputs(request).then(|| frf.transmissibility(&M::linearize_outputs(p, q0)));
     fill_curves(request, N, row, |curve, k| match (curve, &t) {
-        (Response::Coordinate { coordinate, channel }, _) => frf.h[k][(coordinate, channel)].norm(),
+        (
+            Response::Coordinate {
+                coordinate,
+                channel,
+            },
+            _,
+        ) => frf.h[k][(coordinate, channel)].norm(),
         (Response::Transmissibility { output, channel }, Some(t)) => t[k][(output, channel)].norm(),
         (Response::Transmissibility { .. }, None) => f64::NAN,
     });
@@ -117,8 +123,16 @@ pub fn evaluate_sample_dyn(
     };
     fill_curves(request, n, row, |curve, k| {
         let entry = match (curve, &t) {
-            (Response::Coordinate { coordinate, channel }, _) => frf.h[k].get((coordinate, channel)),
-            (Response::Transmissibility { output, channel }, Some(t)) => t[k].get((output, channel)),
+            (
+                Response::Coordinate {
+                    coordinate,
+                    channel,
+                },
+                _,
+            ) => frf.h[k].get((coordinate, channel)),
+            (Response::Transmissibility { output, channel }, Some(t)) => {
+                t[k].get((output, channel))
+            }
             (Response::Transmissibility { .. }, None) => None,
         };
         entry.map_or(f64::NAN, |z| z.norm())
