@@ -7,11 +7,16 @@
 //! power) becomes a temporary, in dependency order. Temporaries are named from a hash of their
 //! *content* (`t_3fa2c1d0`), so a change to one term does not rename the rest of the program in
 //! a snapshot diff. The operation count rule is documented in [`shape`].
+//!
+//! [`schedule`] is the one emission plan of a program: which values are computed in which
+//! order, and the floating-point operations of every expression. The Rust tokens
+//! ([`Program::to_rust`]) are one rendering of it.
 
 pub mod count;
 mod dag;
 pub mod factorize;
 mod rust;
+pub mod schedule;
 pub mod shape;
 mod share;
 mod text;

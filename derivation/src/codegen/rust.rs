@@ -1,14 +1,14 @@
-//! Rust emission of a program as `proc_macro2` tokens.
+//! Rust emission of a program as `proc_macro2` tokens: the Rust back end of the emission plan
+//! ([`super::schedule`]), and the cutting of a long program into functions ([`RustProgram::pieces`]).
 
 use std::collections::{HashMap, HashSet};
 
 use proc_macro2::{Ident, Span, TokenStream};
 use quote::quote;
 
-use super::{Program, Shape};
-use crate::expr::{Func, Id, Node, Pool, SymbolId};
-use crate::number::Number;
-use crate::symbol::SymbolKind;
+use super::schedule::{walk, Call, Emitter, Name, Order, Schedule, Step};
+use super::Program;
+use crate::expr::{Func, Pool, SymbolId};
 
 /// A program as Rust: `let` statements for the temporaries, and one expression per output.
 #[derive(Debug, Clone)]
@@ -222,10 +222,6 @@ fn literal(x: f64) -> TokenStream {
     }
 }
 
-fn number(n: Number) -> TokenStream {
-    literal(n.to_f64())
-}
-
 /// The path of the sine-cosine routine of the generated code. Every sine and cosine of the
 /// generated functions goes through the `libm` crate (musl's algorithms: below 1 ulp over the
 /// whole `f64` range; `tests/tests/trig_accuracy.rs` measures its distance from `f64::sin_cos`
@@ -241,77 +237,127 @@ fn libm_call(name: &str, arg: TokenStream) -> TokenStream {
     quote!(#path(#arg))
 }
 
-/// A trigonometric temporary: the sine and/or cosine of one argument.
-#[derive(Debug, Clone, Default)]
-struct Trig {
-    sin: Option<SymbolId>,
-    cos: Option<SymbolId>,
-    /// Position of its first temporary in the program.
-    first: usize,
+/// The Rust back end of [`walk`]: every operation as tokens, parenthesized so that Rust's
+/// precedence and left-to-right association evaluate exactly the operations issued.
+struct Tokens<'a> {
+    input: &'a mut dyn FnMut(&Pool, SymbolId) -> TokenStream,
 }
 
-/// `s1 * x + s2 * y` with `s1, s2` in {+1, -1} and `x`, `y` input symbols, if `arg` (or the
-/// temporary it names) is such a sum.
-fn signed_pair(
-    pool: &mut Pool,
-    arg: Id,
-    definitions: &std::collections::HashMap<SymbolId, Id>,
-) -> Option<[(bool, Id); 2]> {
-    let arg = match pool.node(arg) {
-        Node::Symbol(s) => *definitions.get(s).unwrap_or(&arg),
-        _ => arg,
-    };
-    let Shape::Sum { pos, neg } = pool.shape(arg) else {
-        return None;
-    };
-    let terms: Vec<(bool, Id)> = pos
-        .iter()
-        .map(|&t| (false, t))
-        .chain(neg.iter().map(|&t| (true, t)))
-        .collect();
-    let [a, b] = terms.as_slice() else {
-        return None;
-    };
-    let input = |pool: &Pool, t: Id| matches!(pool.node(t), Node::Symbol(s) if pool.symbol(*s).kind != SymbolKind::Temporary);
-    (input(pool, a.1) && input(pool, b.1)).then_some([*a, *b])
+fn temporary_ident(pool: &Pool, s: SymbolId) -> Ident {
+    Ident::new(&pool.symbol(s).name, Span::call_site())
 }
 
-/// The temporaries `id` reads directly (not through other temporaries), as indices into the
-/// program's temporaries, sorted.
-fn temporaries_read(
-    pool: &Pool,
-    id: Id,
-    index: &std::collections::HashMap<SymbolId, usize>,
-) -> Vec<usize> {
-    let mut found = std::collections::BTreeSet::new();
-    let mut seen = std::collections::HashSet::new();
-    let mut stack = vec![id];
-    while let Some(id) = stack.pop() {
-        if !seen.insert(id) {
-            continue;
+/// The identifier of a value a step binds.
+fn name_ident(pool: &Pool, name: Name) -> Ident {
+    match name {
+        Name::Temporary(s) => temporary_ident(pool, s),
+        Name::Companion(s, Func::Sin) => {
+            Ident::new(&format!("{}_sin", pool.symbol(s).name), Span::call_site())
         }
-        match pool.node(id) {
-            Node::Symbol(s) => {
-                if let Some(&k) = index.get(s) {
-                    found.insert(k);
-                }
-            }
-            Node::Rational(_) | Node::Float(_) => {}
-            Node::Add(xs) | Node::Mul(xs) => stack.extend(xs.iter().copied()),
-            Node::Pow(b, _) | Node::Func(_, b) => stack.push(*b),
+        Name::Companion(s, _) => {
+            Ident::new(&format!("{}_cos", pool.symbol(s).name), Span::call_site())
         }
     }
-    found.into_iter().collect()
 }
 
-/// Whether `id` reads no temporary (only inputs and numbers).
-fn reads_inputs_only(pool: &Pool, id: Id) -> bool {
-    match pool.node(id) {
-        Node::Symbol(s) => pool.symbol(*s).kind != SymbolKind::Temporary,
-        Node::Rational(_) | Node::Float(_) => true,
-        Node::Add(xs) | Node::Mul(xs) => xs.iter().all(|&x| reads_inputs_only(pool, x)),
-        Node::Pow(b, _) | Node::Func(_, b) => reads_inputs_only(pool, *b),
+impl Emitter for Tokens<'_> {
+    type Value = TokenStream;
+    fn input(&mut self, pool: &Pool, s: SymbolId) -> TokenStream {
+        (self.input)(pool, s)
     }
+    fn temporary(&mut self, pool: &Pool, s: SymbolId) -> TokenStream {
+        let name = temporary_ident(pool, s);
+        quote!(#name)
+    }
+    fn number(&mut self, x: f64) -> TokenStream {
+        literal(x)
+    }
+    fn one(&mut self) -> TokenStream {
+        quote!(1.0_f64)
+    }
+    fn add(&mut self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote!(#a + #b)
+    }
+    fn sub(&mut self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote!(#a - (#b))
+    }
+    fn mul(&mut self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote!(#a * #b)
+    }
+    fn div(&mut self, a: TokenStream, b: TokenStream) -> TokenStream {
+        quote!(#a / (#b))
+    }
+    fn neg(&mut self, a: TokenStream) -> TokenStream {
+        quote!((-(#a)))
+    }
+    fn group(&mut self, a: TokenStream) -> TokenStream {
+        quote!((#a))
+    }
+    fn call(&mut self, f: Call, a: TokenStream) -> TokenStream {
+        match f {
+            Call::Sqrt => quote!((#a).sqrt()),
+            Call::Exp => quote!((#a).exp()),
+            Call::Ln => quote!((#a).ln()),
+            Call::Sin => libm_call("sin", a),
+            Call::Cos => libm_call("cos", a),
+        }
+    }
+    fn powf(&mut self, a: TokenStream, e: f64) -> TokenStream {
+        let e = literal(e);
+        quote!((#a).powf(#e))
+    }
+    fn square_in(
+        &mut self,
+        b: TokenStream,
+        body: &mut dyn FnMut(&mut Self, TokenStream) -> TokenStream,
+    ) -> TokenStream {
+        let half = body(self, quote!(__s));
+        quote!({ let __s: f64 = #b * #b; #half })
+    }
+}
+
+/// The `let` statement of a step that binds values (`None` for an output).
+fn statement(pool: &mut Pool, e: &mut Tokens, step: &Step) -> Option<TokenStream> {
+    let sincos: TokenStream = SINCOS.parse().expect("a path");
+    Some(match *step {
+        Step::SinCos { arg, sin, cos } => {
+            let arg = walk(pool, arg, e);
+            let (s, c) = (name_ident(pool, sin), name_ident(pool, cos));
+            quote! { let (#s, #c): (f64, f64) = #sincos(#arg); }
+        }
+        Step::Sin { arg, out } | Step::Cos { arg, out } => {
+            let arg = walk(pool, arg, e);
+            let call = libm_call(
+                if matches!(step, Step::Sin { .. }) {
+                    "sin"
+                } else {
+                    "cos"
+                },
+                arg,
+            );
+            let name = temporary_ident(pool, out);
+            quote! { let #name: f64 = #call; }
+        }
+        Step::Theorem { out, value } => {
+            let ident = |n| name_ident(pool, n);
+            let (a, b) = (ident(value.first.0), ident(value.first.1));
+            let (c, d) = (ident(value.second.0), ident(value.second.1));
+            let body = match (value.subtract, value.negate) {
+                (false, false) => quote!(#a * #b + #c * #d),
+                (true, false) => quote!(#a * #b - #c * #d),
+                (false, true) => quote!(-(#a * #b + #c * #d)),
+                (true, true) => quote!(-(#a * #b - #c * #d)),
+            };
+            let name = temporary_ident(pool, out);
+            quote! { let #name: f64 = #body; }
+        }
+        Step::Let { out, expr } => {
+            let body = walk(pool, expr, e);
+            let name = temporary_ident(pool, out);
+            quote! { let #name: f64 = #body; }
+        }
+        Step::Output { .. } => return None,
+    })
 }
 
 impl Program {
@@ -357,373 +403,60 @@ impl Program {
         self.emit(pool, input, Some(assign))
     }
 
+    /// Renders the schedule of the program ([`Schedule`]) as tokens.
     fn emit(
         &self,
         pool: &mut Pool,
         input: &mut dyn FnMut(&Pool, SymbolId) -> TokenStream,
         assign: Option<&mut dyn FnMut(usize, TokenStream) -> TokenStream>,
     ) -> RustProgram {
-        use std::collections::{BTreeMap, HashMap, HashSet};
-        let ident = |pool: &Pool, s: SymbolId| Ident::new(&pool.symbol(s).name, Span::call_site());
-        let definitions: HashMap<SymbolId, Id> = self.temporaries.iter().copied().collect();
-        // The trigonometric temporaries by argument, in program order.
-        let mut trig: HashMap<Id, Trig> = HashMap::new();
-        let mut order: Vec<Id> = Vec::new();
-        for (k, &(t, e)) in self.temporaries.iter().enumerate() {
-            if let Node::Func(f @ (Func::Sin | Func::Cos), a) = *pool.node(e) {
-                let entry = trig.entry(a).or_insert_with(|| {
-                    order.push(a);
-                    Trig {
-                        first: k,
-                        ..Trig::default()
-                    }
-                });
-                if f == Func::Sin {
-                    entry.sin = Some(t);
-                } else {
-                    entry.cos = Some(t);
-                }
-            }
-        }
-        // Sums of two inputs whose own trigonometric values are computed anyway.
-        let mut composed: BTreeMap<usize, (Id, [(bool, Id); 2])> = BTreeMap::new();
-        for &a in &order {
-            if let Some(pair) = signed_pair(pool, a, &definitions) {
-                if pair.iter().all(|(_, x)| trig.contains_key(x)) {
-                    composed.insert(trig[&a].first, (a, pair));
-                }
-            }
-        }
-        let bases: HashSet<Id> = composed
-            .values()
-            .flat_map(|(_, pair)| pair.iter().map(|&(_, x)| x))
-            .collect();
-        let mut statements = TokenStream::new();
-        let mut call_names: Vec<Ident> = Vec::new();
-        // Names of both values of every base angle (a missing one gets a name of its own:
-        // `sincos` computes it anyway).
-        let mut names: HashMap<Id, (Ident, Ident)> = HashMap::new();
-        let mut done: HashSet<SymbolId> = HashSet::new();
-        let sincos: TokenStream = SINCOS.parse().expect("a path");
-        // 1. Every sine/cosine of an argument that reads inputs only, in program order.
-        for &a in &order {
-            if composed.values().any(|(c, _)| *c == a) || !reads_inputs_only(pool, a) {
-                continue;
-            }
-            let t = trig[&a].clone();
-            let arg = expr(pool, a, input);
-            match (t.sin, t.cos) {
-                (Some(s), Some(c)) => {
-                    let (s, c) = (ident(pool, s), ident(pool, c));
-                    statements.extend(quote! { let (#s, #c): (f64, f64) = #sincos(#arg); });
-                    call_names.extend([s.clone(), c.clone()]);
-                    names.insert(a, (s, c));
-                }
-                (Some(s), None) if bases.contains(&a) => {
-                    let s = ident(pool, s);
-                    let c = Ident::new(&format!("{s}_cos"), Span::call_site());
-                    statements.extend(quote! { let (#s, #c): (f64, f64) = #sincos(#arg); });
-                    call_names.extend([s.clone(), c.clone()]);
-                    names.insert(a, (s, c));
-                }
-                (None, Some(c)) if bases.contains(&a) => {
-                    let c = ident(pool, c);
-                    let s = Ident::new(&format!("{c}_sin"), Span::call_site());
-                    statements.extend(quote! { let (#s, #c): (f64, f64) = #sincos(#arg); });
-                    call_names.extend([s.clone(), c.clone()]);
-                    names.insert(a, (s, c));
-                }
-                (Some(s), None) => {
-                    let s = ident(pool, s);
-                    let call = libm_call("sin", arg);
-                    statements.extend(quote! { let #s: f64 = #call; });
-                    call_names.push(s);
-                }
-                (None, Some(c)) => {
-                    let c = ident(pool, c);
-                    let call = libm_call("cos", arg);
-                    statements.extend(quote! { let #c: f64 = #call; });
-                    call_names.push(c);
-                }
-                (None, None) => unreachable!("a trig entry has a sine or a cosine"),
-            }
-            done.extend(t.sin.into_iter().chain(t.cos));
-        }
-        let calls = statements.clone();
-        let mut statements = TokenStream::new();
-        // 2. The sums of two angles, by the addition theorems: here, or (interleaved) each
-        //    where it is first needed, like any other temporary (it reads only the calls'
-        //    values, which are ready).
-        let interleaved = assign.is_some();
-        let mut deferred: HashMap<SymbolId, TokenStream> = HashMap::new();
-        for (a, [(neg_x, x), (neg_y, y)]) in composed.values() {
-            let t = trig[a].clone();
-            let (sx, cx) = names[x].clone();
-            let (sy, cy) = names[y].clone();
-            // sin(-x) = -sin x and cos(-x) = cos x; negation is exact, so each case is
-            // the same double as the signed products summed
-            let (sin, cos) = match (neg_x, neg_y) {
-                (false, false) => (quote!(#sx * #cy + #cx * #sy), quote!(#cx * #cy - #sx * #sy)),
-                (false, true) => (quote!(#sx * #cy - #cx * #sy), quote!(#cx * #cy + #sx * #sy)),
-                (true, false) => (quote!(#cx * #sy - #sx * #cy), quote!(#cx * #cy + #sx * #sy)),
-                (true, true) => (
-                    quote!(-(#sx * #cy + #cx * #sy)),
-                    quote!(#cx * #cy - #sx * #sy),
-                ),
-            };
-            for (value, body) in [(t.sin, sin), (t.cos, cos)] {
-                let Some(value) = value else { continue };
-                let name = ident(pool, value);
-                let statement = quote! { let #name: f64 = #body; };
-                if interleaved {
-                    // emitted where the first output that needs it is built (step 3)
-                    deferred.insert(value, statement);
-                } else {
-                    statements.extend(statement);
-                    done.insert(value);
-                }
-            }
-        }
-        // 3. Everything else: in program order, or (interleaved) in the order the outputs
-        //    need it, each output right after its last temporary. A sine or cosine of a
-        //    computed argument comes where its argument is ready.
-        let emit_temporary = |pool: &mut Pool,
-                              input: &mut dyn FnMut(&Pool, SymbolId) -> TokenStream,
-                              t: SymbolId,
-                              e: Id,
-                              done: &mut HashSet<SymbolId>,
-                              statements: &mut TokenStream| {
-            if let Some(statement) = deferred.get(&t) {
-                statements.extend(statement.clone());
-                done.insert(t);
-                return;
-            }
-            let name = ident(pool, t);
-            if let Node::Func(Func::Sin | Func::Cos, a) = *pool.node(e) {
-                let entry = trig[&a].clone();
-                let arg = expr(pool, a, input);
-                match (entry.sin, entry.cos) {
-                    (Some(s), Some(c)) => {
-                        let (s, c) = (ident(pool, s), ident(pool, c));
-                        statements.extend(quote! { let (#s, #c): (f64, f64) = #sincos(#arg); });
-                    }
-                    (Some(_), None) => {
-                        let call = libm_call("sin", arg);
-                        statements.extend(quote! { let #name: f64 = #call; });
-                    }
-                    _ => {
-                        let call = libm_call("cos", arg);
-                        statements.extend(quote! { let #name: f64 = #call; });
-                    }
-                }
-                done.extend(entry.sin.into_iter().chain(entry.cos));
-                return;
-            }
-            let body = expr(pool, e, input);
-            statements.extend(quote! { let #name: f64 = #body; });
-            done.insert(t);
+        let order = if assign.is_some() {
+            Order::Interleaved
+        } else {
+            Order::Program
         };
+        let schedule = Schedule::new(self, pool, order);
+        let mut e = Tokens { input };
+        let mut calls = TokenStream::new();
+        let mut call_names: Vec<Ident> = Vec::new();
+        for step in &schedule.calls {
+            calls.extend(statement(pool, &mut e, step));
+            call_names.extend(step.binds().into_iter().map(|n| name_ident(pool, n)));
+        }
+        let mut arithmetic = TokenStream::new();
+        let mut outputs = Vec::new();
         let mut per_output: Vec<TokenStream> = Vec::new();
-        let mut all = TokenStream::new();
-        let outputs = match assign {
+        match assign {
             None => {
-                for &(t, e) in &self.temporaries {
-                    if !done.contains(&t) {
-                        emit_temporary(pool, input, t, e, &mut done, &mut statements);
+                for step in &schedule.body {
+                    match *step {
+                        Step::Output { expr, .. } => outputs.push(walk(pool, expr, &mut e)),
+                        _ => arithmetic.extend(statement(pool, &mut e, step)),
                     }
                 }
-                self.outputs
-                    .iter()
-                    .map(|(_, e)| expr(pool, *e, input))
-                    .collect()
             }
             Some(assign) => {
-                let index: HashMap<SymbolId, usize> = self
-                    .temporaries
-                    .iter()
-                    .enumerate()
-                    .map(|(k, &(t, _))| (t, k))
-                    .collect();
-                // the temporaries each temporary reads, in program order
-                // (an addition-theorem value reads the calls' values only, not its argument)
-                let needs: Vec<Vec<usize>> = self
-                    .temporaries
-                    .iter()
-                    .map(|&(t, e)| {
-                        if deferred.contains_key(&t) {
-                            Vec::new()
-                        } else {
-                            temporaries_read(pool, e, &index)
+                let mut statements = TokenStream::new();
+                for step in &schedule.body {
+                    match *step {
+                        Step::Output { index, expr } => {
+                            let value = walk(pool, expr, &mut e);
+                            statements.extend(assign(index, value));
+                            arithmetic.extend(statements.clone());
+                            per_output.push(std::mem::take(&mut statements));
                         }
-                    })
-                    .collect();
-                for (k, &(_, e)) in self.outputs.iter().enumerate() {
-                    let mut statements = TokenStream::new();
-                    for root in temporaries_read(pool, e, &index) {
-                        // iterative post-order: a temporary after everything it reads
-                        let mut stack = vec![root];
-                        while let Some(&top) = stack.last() {
-                            let (t, e) = self.temporaries[top];
-                            if done.contains(&t) {
-                                stack.pop();
-                                continue;
-                            }
-                            match needs[top]
-                                .iter()
-                                .find(|&&d| !done.contains(&self.temporaries[d].0))
-                            {
-                                Some(&d) => stack.push(d),
-                                None => {
-                                    stack.pop();
-                                    emit_temporary(pool, input, t, e, &mut done, &mut statements);
-                                }
-                            }
-                        }
+                        _ => statements.extend(statement(pool, &mut e, step)),
                     }
-                    let value = expr(pool, e, input);
-                    statements.extend(assign(k, value));
-                    all.extend(statements.clone());
-                    per_output.push(statements);
                 }
-                Vec::new()
             }
-        };
-        statements.extend(all);
+        }
         RustProgram {
-            statements: quote!(#calls #statements),
+            statements: quote!(#calls #arithmetic),
             calls,
             call_names,
-            arithmetic: statements,
+            arithmetic,
             outputs,
             per_output,
-        }
-    }
-}
-
-fn leaf(
-    pool: &mut Pool,
-    id: Id,
-    input: &mut dyn FnMut(&Pool, SymbolId) -> TokenStream,
-) -> TokenStream {
-    match pool.node(id) {
-        Node::Symbol(s) => {
-            let s = *s;
-            if pool.symbol(s).kind == SymbolKind::Temporary {
-                let name = Ident::new(&pool.symbol(s).name, Span::call_site());
-                quote!(#name)
-            } else {
-                input(pool, s)
-            }
-        }
-        _ => match pool.as_number(id) {
-            Some(n) => number(n),
-            None => unreachable!("leaf shapes are symbols or numbers"),
-        },
-    }
-}
-
-fn chain(items: Vec<TokenStream>, op: TokenStream) -> TokenStream {
-    let mut it = items.into_iter();
-    let first = it.next().unwrap_or_else(|| quote!(1.0_f64));
-    it.fold(first, |acc, x| quote!(#acc #op #x))
-}
-
-/// Tokens of `id`, with exactly the operations counted by [`super::shape`].
-fn expr(
-    pool: &mut Pool,
-    id: Id,
-    input: &mut dyn FnMut(&Pool, SymbolId) -> TokenStream,
-) -> TokenStream {
-    match pool.shape(id) {
-        Shape::Leaf => leaf(pool, id, input),
-        Shape::Sum { pos, neg } => {
-            let mut out = if pos.is_empty() {
-                let first = expr(pool, neg[0], input);
-                let rest: Vec<TokenStream> =
-                    neg[1..].iter().map(|&t| expr(pool, t, input)).collect();
-                let mut acc = quote!((-(#first)));
-                for r in rest {
-                    acc = quote!(#acc - (#r));
-                }
-                return quote!((#acc));
-            } else {
-                let p: Vec<TokenStream> = pos.iter().map(|&t| expr(pool, t, input)).collect();
-                chain(p, quote!(+))
-            };
-            for &t in &neg {
-                let r = expr(pool, t, input);
-                out = quote!(#out - (#r));
-            }
-            quote!((#out))
-        }
-        Shape::Product { coeff, num, den } => {
-            let negate_only = matches!(coeff, Number::Rational(r) if r == crate::Rational::MINUS_ONE)
-                && !num.is_empty();
-            let mut nums: Vec<TokenStream> = Vec::new();
-            if (!coeff.is_one() && !negate_only) || (num.is_empty() && !den.is_empty()) {
-                nums.push(number(coeff));
-            }
-            for &f in &num {
-                nums.push(expr(pool, f, input));
-            }
-            let numer = if nums.is_empty() {
-                quote!(1.0_f64)
-            } else {
-                chain(nums, quote!(*))
-            };
-            let body = if den.is_empty() {
-                numer
-            } else {
-                let d: Vec<TokenStream> = den.iter().map(|&f| expr(pool, f, input)).collect();
-                let d = chain(d, quote!(*));
-                quote!(#numer / (#d))
-            };
-            if negate_only {
-                quote!((-(#body)))
-            } else {
-                quote!((#body))
-            }
-        }
-        Shape::PowI { base, n } => {
-            let b = expr(pool, base, input);
-            powi_tokens(b, n)
-        }
-        Shape::Sqrt(b) => {
-            let b = expr(pool, b, input);
-            quote!((#b).sqrt())
-        }
-        Shape::Powf(b, e) => {
-            let b = expr(pool, b, input);
-            let e = literal(e);
-            quote!((#b).powf(#e))
-        }
-        Shape::Call(f, a) => {
-            let a = expr(pool, a, input);
-            match f {
-                Func::Sin => libm_call("sin", a),
-                Func::Cos => libm_call("cos", a),
-                Func::Exp => quote!((#a).exp()),
-                Func::Ln => quote!((#a).ln()),
-            }
-        }
-    }
-}
-
-/// `b^n` by binary exponentiation, spending `powi_cost(n)` multiplications.
-fn powi_tokens(b: TokenStream, n: u32) -> TokenStream {
-    match n {
-        0 => quote!(1.0_f64),
-        1 => b,
-        2 => quote!((#b * #b)),
-        3 => quote!((#b * #b * #b)),
-        _ => {
-            let half = powi_tokens(quote!(__s), n / 2);
-            if n.is_multiple_of(2) {
-                quote!({ let __s: f64 = #b * #b; #half })
-            } else {
-                let rest = quote!({ let __s: f64 = #b * #b; #half });
-                quote!((#rest * #b))
-            }
         }
     }
 }
