@@ -10,8 +10,10 @@
 //!
 //! [`schedule`] is the one emission plan of a program: which values are computed in which
 //! order, and the floating-point operations of every expression. The Rust tokens
-//! ([`Program::to_rust`]) are one rendering of it.
+//! ([`Program::to_rust`]) are one rendering of it, the register tape of [`bytecode`] (run at
+//! run time, bit-identical to the compiled code) the other.
 
+pub mod bytecode;
 pub mod count;
 mod dag;
 pub mod factorize;
