@@ -321,7 +321,7 @@ fn programs(
 
 /// The output linearization's entries (in [`Programs::output_linear`]'s order) and their
 /// non-zero derivatives in every parameter, compiled jointly.
-fn output_sensitivity(
+pub(crate) fn output_sensitivity(
     pool: &mut Pool,
     entries: &[(String, Id)],
     parameters: &[SymbolId],
@@ -438,7 +438,7 @@ fn at_operating_point(
 
 /// Jacobians of the outputs' values and accelerations at the operating point, in the order
 /// [`Programs::output_linear`] documents.
-fn output_linearization(
+pub(crate) fn output_linearization(
     pool: &mut Pool,
     derived: &Derived,
     outputs: &[OutputChannel],

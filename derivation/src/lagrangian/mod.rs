@@ -10,6 +10,7 @@ pub mod ast;
 pub mod check;
 pub mod derive;
 pub mod emit;
+pub mod runtime;
 pub mod source;
 
 use proc_macro2::TokenStream;
