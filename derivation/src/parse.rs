@@ -270,7 +270,6 @@ impl Value {
 }
 
 fn sum(input: ParseStream, ctx: &mut Ctx) -> syn::Result<Value> {
-    let start = input.span();
     let mut acc = product(input, ctx)?;
     loop {
         let negate = if input.peek(Token![+]) {
@@ -298,10 +297,13 @@ fn sum(input: ParseStream, ctx: &mut Ctx) -> syn::Result<Value> {
                 Value::Matrix([0, 1, 2].map(|i| [0, 1, 2].map(|j| ctx.pool.add(a[i][j], b[i][j]))))
             }
             (a, b) => {
+                // at the right operand: a span joined with the sum's start exists only
+                // outside the compiler or on nightly, and a model file's error points where
+                // the macro's does
                 return Err(syn::Error::new(
-                    span.join(start).unwrap_or(span),
+                    span,
                     format!("cannot add a {} and a {}", a.kind_name(), b.kind_name()),
-                ))
+                ));
             }
         };
     }

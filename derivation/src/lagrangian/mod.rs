@@ -10,6 +10,7 @@ pub mod ast;
 pub mod check;
 pub mod derive;
 pub mod emit;
+pub mod file;
 pub mod runtime;
 pub mod source;
 
