@@ -36,6 +36,8 @@ extern crate self as model;
 
 pub mod analysis;
 pub mod dynamic;
+#[cfg(feature = "model-files")]
+pub mod loaded;
 pub mod models;
 pub mod runtime;
 pub mod study;

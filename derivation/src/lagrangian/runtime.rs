@@ -233,3 +233,15 @@ pub fn listing(built: &mut Built) -> String {
     }
     text
 }
+
+/// A 64-bit fingerprint of a [`listing`] (FNV-1a): the generated code carries the one of its
+/// programs (`PROGRAMS_FINGERPRINT`), so a test can show that the programs a model file
+/// builds at run time are the ones the macro built inside the compiler.
+pub fn fingerprint(listing: &str) -> u64 {
+    let mut h: u64 = 0xcbf2_9ce4_8422_2325;
+    for b in listing.bytes() {
+        h ^= u64::from(b);
+        h = h.wrapping_mul(0x0000_0100_0000_01b3);
+    }
+    h
+}

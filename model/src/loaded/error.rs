@@ -24,7 +24,9 @@ pub enum LoadError {
 impl fmt::Display for LoadError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         match self {
-            LoadError::Io { path, error } => write!(f, "cannot read the model file {path}: {error}"),
+            LoadError::Io { path, error } => {
+                write!(f, "cannot read the model file {path}: {error}")
+            }
             LoadError::Model(d) => write!(f, "{d}"),
             LoadError::Tape(e) => write!(f, "the model's programs: {e}"),
         }

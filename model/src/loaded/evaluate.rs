@@ -9,7 +9,9 @@ use derivation::lagrangian::derive::Part;
 use nalgebra::{DMatrix, DVector};
 
 use super::LoadedModel;
-use crate::dynamic::{check_len, DynBase, DynLinearization, DynModel, DynOutputLinearization, DynOutputs, Equations};
+use crate::dynamic::{
+    check_len, DynBase, DynLinearization, DynModel, DynOutputLinearization, DynOutputs, Equations,
+};
 use crate::{Description, Energy, ModelError};
 
 /// The lanes of one batched run: states evaluated together by [`Tape::run_lanes`].
@@ -77,7 +79,12 @@ impl LoadedModel {
     }
 
     /// Runs `tape` on `args` and hands its outputs to `read`.
-    fn run<T>(&self, tape: &Tape, args: &Args, read: impl FnOnce(&[f64]) -> T) -> Result<T, ModelError> {
+    fn run<T>(
+        &self,
+        tape: &Tape,
+        args: &Args,
+        read: impl FnOnce(&[f64]) -> T,
+    ) -> Result<T, ModelError> {
         WORK.with(|w| {
             let mut w = w.borrow_mut();
             let Work {
@@ -161,7 +168,12 @@ fn output_linearization(n: usize, c: usize, k: usize, out: &[f64]) -> DynOutputL
 }
 
 /// The entry `index` (in the output linearization's order) of `o`, for a derivative slot.
-fn output_entry(o: &mut DynOutputLinearization, n: usize, c: usize, index: usize) -> Option<&mut f64> {
+fn output_entry(
+    o: &mut DynOutputLinearization,
+    n: usize,
+    c: usize,
+    index: usize,
+) -> Option<&mut f64> {
     let per_output = 1 + 4 * n + 2 * c;
     let (idx, r) = (index / per_output, index % per_output);
     if idx >= o.outputs() {
@@ -183,7 +195,11 @@ fn output_entry(o: &mut DynOutputLinearization, n: usize, c: usize, index: usize
     }
     let r = r - 4 * n;
     let (j, which) = (r / 2, r % 2);
-    let m = if which == 0 { &mut o.p_base } else { &mut o.a_base };
+    let m = if which == 0 {
+        &mut o.p_base
+    } else {
+        &mut o.a_base
+    };
     m.get_mut((idx, j))
 }
 
@@ -198,7 +214,11 @@ impl DynModel for LoadedModel {
 
     fn mass_matrix(&self, p: &[f64], q: &[f64]) -> Result<DMatrix<f64>, ModelError> {
         let n = self.dof();
-        let args = Args { p, q: Some(q), ..Args::default() };
+        let args = Args {
+            p,
+            q: Some(q),
+            ..Args::default()
+        };
         self.run(&self.tapes.mass, &args, |out| symmetric(n, out))
     }
 
@@ -210,10 +230,19 @@ impl DynModel for LoadedModel {
         base: &DynBase,
     ) -> Result<(DMatrix<f64>, DVector<f64>), ModelError> {
         let n = self.dof();
-        let args = Args { p, q: Some(q), qd: Some(qd), base: Some(base), ..Args::default() };
+        let args = Args {
+            p,
+            q: Some(q),
+            qd: Some(qd),
+            base: Some(base),
+            ..Args::default()
+        };
         self.run(&self.tapes.mass_and_rest, &args, |out| {
             let upper = n * (n + 1) / 2;
-            (symmetric(n, &out[..upper]), DVector::from_column_slice(&out[upper..]))
+            (
+                symmetric(n, &out[..upper]),
+                DVector::from_column_slice(&out[upper..]),
+            )
         })
     }
 
@@ -230,8 +259,20 @@ impl DynModel for LoadedModel {
         Ok(m * DVector::from_column_slice(qdd) + rest)
     }
 
-    fn energy(&self, p: &[f64], q: &[f64], qd: &[f64], base: &DynBase) -> Result<Energy, ModelError> {
-        let args = Args { p, q: Some(q), qd: Some(qd), base: Some(base), ..Args::default() };
+    fn energy(
+        &self,
+        p: &[f64],
+        q: &[f64],
+        qd: &[f64],
+        base: &DynBase,
+    ) -> Result<Energy, ModelError> {
+        let args = Args {
+            p,
+            q: Some(q),
+            qd: Some(qd),
+            base: Some(base),
+            ..Args::default()
+        };
         self.run(&self.tapes.energy, &args, |out| Energy {
             kinetic: out[0],
             potential: out[1],
@@ -241,7 +282,11 @@ impl DynModel for LoadedModel {
 
     fn linearize(&self, p: &[f64], q0: &[f64]) -> Result<DynLinearization, ModelError> {
         let (n, c) = (self.dof(), self.channel_count());
-        let args = Args { p, q0: Some(q0), ..Args::default() };
+        let args = Args {
+            p,
+            q0: Some(q0),
+            ..Args::default()
+        };
         self.run(&self.tapes.linear, &args, |out| linearization(n, c, out))
     }
 
@@ -254,7 +299,14 @@ impl DynModel for LoadedModel {
         base: &DynBase,
     ) -> Result<DynOutputs, ModelError> {
         let k = self.output_count();
-        let args = Args { p, q: Some(q), qd: Some(qd), qdd: Some(qdd), base: Some(base), ..Args::default() };
+        let args = Args {
+            p,
+            q: Some(q),
+            qd: Some(qd),
+            qdd: Some(qdd),
+            base: Some(base),
+            ..Args::default()
+        };
         self.run(&self.tapes.outputs, &args, |out| DynOutputs {
             value: DVector::from_fn(k, |i, _| out[3 * i]),
             rate: DVector::from_fn(k, |i, _| out[3 * i + 1]),
@@ -262,10 +314,20 @@ impl DynModel for LoadedModel {
         })
     }
 
-    fn linearize_outputs(&self, p: &[f64], q0: &[f64]) -> Result<DynOutputLinearization, ModelError> {
+    fn linearize_outputs(
+        &self,
+        p: &[f64],
+        q0: &[f64],
+    ) -> Result<DynOutputLinearization, ModelError> {
         let (n, c, k) = (self.dof(), self.channel_count(), self.output_count());
-        let args = Args { p, q0: Some(q0), ..Args::default() };
-        self.run(&self.tapes.output_linear, &args, |out| output_linearization(n, c, k, out))
+        let args = Args {
+            p,
+            q0: Some(q0),
+            ..Args::default()
+        };
+        self.run(&self.tapes.output_linear, &args, |out| {
+            output_linearization(n, c, k, out)
+        })
     }
 
     fn linearize_with_sensitivities(
@@ -275,13 +337,19 @@ impl DynModel for LoadedModel {
     ) -> Result<(DynLinearization, Vec<DynLinearization>), ModelError> {
         let (n, c, np) = (self.dof(), self.channel_count(), self.parameter_count());
         let (tape, _) = self.sensitivity_tapes()?;
-        let args = Args { p, q0: Some(q0), ..Args::default() };
+        let args = Args {
+            p,
+            q0: Some(q0),
+            ..Args::default()
+        };
         self.run(&tape.tape, &args, |out| {
             let entries = n * n * 3 + n * c + n;
             let lin = linearization(n, c, &out[..entries]);
             let mut d = vec![DynLinearization::zeros(n, c); np];
             for (slot, &v) in tape.slots.iter().zip(&out[entries..]) {
-                let Some(x) = d.get_mut(slot.parameter) else { continue };
+                let Some(x) = d.get_mut(slot.parameter) else {
+                    continue;
+                };
                 match slot.part {
                     Part::Mass => x.m0[(slot.row, slot.col)] = v,
                     Part::Damping => x.c0[(slot.row, slot.col)] = v,
@@ -299,15 +367,27 @@ impl DynModel for LoadedModel {
         p: &[f64],
         q0: &[f64],
     ) -> Result<(DynOutputLinearization, Vec<DynOutputLinearization>), ModelError> {
-        let (n, c, k, np) = (self.dof(), self.channel_count(), self.output_count(), self.parameter_count());
+        let (n, c, k, np) = (
+            self.dof(),
+            self.channel_count(),
+            self.output_count(),
+            self.parameter_count(),
+        );
         let (_, tape) = self.sensitivity_tapes()?;
-        let args = Args { p, q0: Some(q0), ..Args::default() };
+        let args = Args {
+            p,
+            q0: Some(q0),
+            ..Args::default()
+        };
         self.run(&tape.tape, &args, |out| {
             let entries = k * (1 + 4 * n + 2 * c);
             let o = output_linearization(n, c, k, &out[..entries]);
             let mut d = vec![DynOutputLinearization::zeros(n, c, k); np];
             for (&(parameter, index), &v) in tape.slots.iter().zip(&out[entries..]) {
-                if let Some(x) = d.get_mut(parameter).and_then(|x| output_entry(x, n, c, index)) {
+                if let Some(x) = d
+                    .get_mut(parameter)
+                    .and_then(|x| output_entry(x, n, c, index))
+                {
                     *x = v;
                 }
             }
@@ -350,7 +430,13 @@ impl DynModel for LoadedModel {
                 for l in 0..LANES {
                     // a short last batch repeats its last state in the idle lanes
                     let s = start + l.min(lanes - 1);
-                    let args = Args { p, q: Some(q[s]), qd: Some(qd[s]), base: Some(&base[s]), ..Args::default() };
+                    let args = Args {
+                        p,
+                        q: Some(q[s]),
+                        qd: Some(qd[s]),
+                        base: Some(&base[s]),
+                        ..Args::default()
+                    };
                     self.fill(&args, inputs)?;
                     for (lane, &v) in lane_inputs.iter_mut().zip(inputs.iter()) {
                         lane[l] = v;
@@ -362,7 +448,10 @@ impl DynModel for LoadedModel {
                     .map_err(|e| ModelError::Invalid(format!("the model's tape: {e}")))?;
                 for l in 0..lanes {
                     let out: Vec<f64> = lane_outputs.iter().map(|v| v[l]).collect();
-                    result.push((symmetric(n, &out[..upper]), DVector::from_column_slice(&out[upper..])));
+                    result.push((
+                        symmetric(n, &out[..upper]),
+                        DVector::from_column_slice(&out[upper..]),
+                    ));
                 }
             }
             Ok::<(), ModelError>(())

@@ -14,7 +14,7 @@ pub use error::LoadError;
 
 use std::borrow::Cow;
 use std::path::Path;
-use std::sync::{Mutex, OnceLock};
+use std::sync::OnceLock;
 
 use derivation::lagrangian::derive::Built;
 use derivation::lagrangian::emit::text::equations;
@@ -24,19 +24,33 @@ use derivation::lagrangian::{check, file};
 use crate::dynamic::Equations;
 use crate::{Declared, DeclaredParameter, Description, ParameterBound};
 
+/// Where a model's definition came from.
+#[derive(Debug, Clone)]
+struct Source {
+    origin: String,
+    text: String,
+    name: Option<String>,
+}
+
+impl Source {
+    /// Derives the model again (it derived once already, so it does again).
+    fn build(&self) -> Result<Built, String> {
+        file::load(&self.origin, &self.text, self.name.as_deref()).map_err(|e| e.to_string())
+    }
+}
+
 /// A model derived at run time from its `lagrangian!` source.
 #[derive(Debug)]
 pub struct LoadedModel {
     description: Description,
     text: [String; 4],
     tapes: Tapes,
-    /// The derivation's state, for what is derived on demand (the sensitivity programs of a
-    /// model declared without them, the generated Rust, the listing).
-    built: Mutex<Built>,
+    /// The source, for what is derived again on demand (the sensitivity programs of a model
+    /// declared without them, the generated Rust, the listing): the derivation's own state
+    /// holds tokens, which cannot cross threads, so it is not kept.
+    source: Source,
     /// The sensitivity tapes, built on first use unless the model declares them.
     sensitivity: OnceLock<Result<(SensitivityTape, OutputSensitivityTape), String>>,
-    /// Where the source came from (a file's path as given, or a label).
-    origin: String,
 }
 
 impl LoadedModel {
@@ -52,7 +66,11 @@ impl LoadedModel {
     /// Derives the model written in `text`: the definition a `lagrangian! { ... }` invocation
     /// holds, or a Rust source file with such invocations (the one named `name`, or its only
     /// one). `origin` names the text in messages (`file:line:col`).
-    pub fn from_text(origin: &str, text: &str, name: Option<&str>) -> Result<LoadedModel, LoadError> {
+    pub fn from_text(
+        origin: &str,
+        text: &str,
+        name: Option<&str>,
+    ) -> Result<LoadedModel, LoadError> {
         let mut built = file::load(origin, text, name).map_err(LoadError::Model)?;
         let eq = equations(&mut built);
         let tapes = runtime::tapes(&mut built).map_err(|e| LoadError::Tape(e.to_string()))?;
@@ -65,30 +83,38 @@ impl LoadedModel {
             description,
             text: [eq.plain, eq.latex, eq.linear_plain, eq.linear_latex],
             tapes,
-            built: Mutex::new(built),
+            source: Source {
+                origin: origin.to_string(),
+                text: text.to_string(),
+                name: name.map(str::to_string),
+            },
             sensitivity,
-            origin: origin.to_string(),
         })
     }
 
-    /// Where the model's source came from.
+    /// Where the model's source came from (a file's path as given, or a label).
     pub fn origin(&self) -> &str {
-        &self.origin
+        &self.source.origin
+    }
+
+    /// The model's source text.
+    pub fn source(&self) -> &str {
+        &self.source.text
     }
 
     /// The Rust the `lagrangian!` macro generates from this model's definition
     /// (pretty-printed): what a crate depending on `model` compiles when the definition is
     /// pasted into a `lagrangian! { ... }` invocation.
-    pub fn rust_code(&self) -> String {
-        let mut built = self.built.lock().unwrap_or_else(|e| e.into_inner());
-        file::emit_rust(&mut built)
+    pub fn rust_code(&self) -> Result<String, LoadError> {
+        let mut built = self.source.build().map_err(LoadError::Tape)?;
+        Ok(file::emit_rust(&mut built))
     }
 
     /// Every straight-line program of the model as plain text, in a fixed order: what the
     /// compiled path and this one both evaluate.
-    pub fn listing(&self) -> String {
-        let mut built = self.built.lock().unwrap_or_else(|e| e.into_inner());
-        runtime::listing(&mut built)
+    pub fn listing(&self) -> Result<String, LoadError> {
+        let mut built = self.source.build().map_err(LoadError::Tape)?;
+        Ok(runtime::listing(&mut built))
     }
 
     /// Instructions of the tape of `mass_matrix_and_rest` (its size, for reports).
@@ -98,9 +124,11 @@ impl LoadedModel {
 
     /// The sensitivity tapes: the model's own, or derived now (once) if it was declared
     /// without `generate { sensitivities }`.
-    fn sensitivity_tapes(&self) -> Result<&(SensitivityTape, OutputSensitivityTape), crate::ModelError> {
+    fn sensitivity_tapes(
+        &self,
+    ) -> Result<&(SensitivityTape, OutputSensitivityTape), crate::ModelError> {
         let tapes = self.sensitivity.get_or_init(|| {
-            let mut built = self.built.lock().unwrap_or_else(|e| e.into_inner());
+            let mut built = self.source.build()?;
             runtime::sensitivity_programs(&mut built);
             let all = runtime::tapes(&mut built).map_err(|e| e.to_string())?;
             match (all.sensitivity, all.output_sensitivity) {

@@ -4,6 +4,10 @@
 //! [`for_each_model!`](crate::for_each_model). A test in `tests/tests/catalog.rs` reads every
 //! file of `model/src/models/` and fails if a `lagrangian!` block is missing from the list.
 
+use std::sync::OnceLock;
+
+use crate::dynamic::{DynModel, Generated};
+use crate::runtime::LinearSensitivity;
 use crate::Model;
 
 /// Calls `$callback! { Type = "file.rs", ... }` with every model of the crate and the file of
@@ -55,6 +59,9 @@ pub struct CatalogEntry {
     pub linear_equations_latex: &'static str,
     /// Operations of each generated function (the rule of `derivation::codegen::shape`).
     pub operation_counts: &'static [(&'static str, usize)],
+    /// The fingerprint of the model's straight-line programs as the macro built them
+    /// (`PROGRAMS_FINGERPRINT`).
+    pub programs_fingerprint: u64,
 }
 
 impl CatalogEntry {
@@ -63,6 +70,7 @@ impl CatalogEntry {
         source_path: &'static str,
         source: &'static str,
         operation_counts: &'static [(&'static str, usize)],
+        programs_fingerprint: u64,
     ) -> Self
     where
         M: Model<N, C, K>,
@@ -80,6 +88,7 @@ impl CatalogEntry {
             linear_equations: M::LINEAR_EQUATIONS,
             linear_equations_latex: M::LINEAR_EQUATIONS_LATEX,
             operation_counts,
+            programs_fingerprint,
         }
     }
 
@@ -109,11 +118,49 @@ macro_rules! catalog {
                 concat!("model/src/models/", $file),
                 include_str!($file),
                 &super::$ty::OPERATION_COUNTS,
+                super::$ty::PROGRAMS_FINGERPRINT,
             )
         ),*];
     };
 }
 for_each_model!(catalog);
+
+/// The wrapper that brings a generated model with sensitivities to [`DynModel`]; the sizes
+/// are inferred from `M`'s one implementation of the traits.
+const fn wrap<M, const N: usize, const C: usize, const K: usize, const P: usize>(
+) -> Generated<M, N, C, K, P>
+where
+    M: LinearSensitivity<N, C, K, P>,
+{
+    Generated::new()
+}
+
+macro_rules! dynamic {
+    ($($ty:ident = $file:literal),* $(,)?) => {
+        /// Every model of the catalog as a [`DynModel`], in the order of
+        /// [`for_each_model!`](crate::for_each_model): what the tools reach by name.
+        pub fn dynamic_models() -> &'static [(&'static str, Box<dyn DynModel>)] {
+            static MODELS: OnceLock<Vec<(&'static str, Box<dyn DynModel>)>> = OnceLock::new();
+            MODELS.get_or_init(|| {
+                vec![$(
+                    (
+                        stringify!($ty),
+                        Box::new(wrap::<super::$ty, _, _, _, _>()) as Box<dyn DynModel>,
+                    )
+                ),*]
+            })
+        }
+    };
+}
+for_each_model!(dynamic);
+
+/// The catalog model named `name` (`Model::NAME`) as a [`DynModel`], if there is one.
+pub fn dynamic(name: &str) -> Option<&'static dyn DynModel> {
+    dynamic_models()
+        .iter()
+        .find(|(n, _)| *n == name)
+        .map(|(_, m)| &**m)
+}
 
 /// The catalog entry of the model named `name` (`Model::NAME`), if there is one.
 pub fn find(name: &str) -> Option<&'static CatalogEntry> {
@@ -163,5 +210,21 @@ mod tests {
             }
         }
         assert!(find("NoSuchModel").is_none());
+    }
+
+    /// Every catalog model reaches the dynamic interface, named and sized as its entry.
+    #[test]
+    fn every_entry_is_a_dynamic_model() {
+        assert_eq!(dynamic_models().len(), CATALOG.len());
+        for e in CATALOG {
+            let m = dynamic(e.name).unwrap_or_else(|| panic!("{}", e.name));
+            assert_eq!(m.name(), e.name);
+            assert_eq!(
+                (m.dof(), m.channel_count(), m.output_count()),
+                (e.dof, e.channels, e.outputs)
+            );
+            assert_eq!(m.equations().plain, e.equations);
+        }
+        assert!(dynamic("NoSuchModel").is_none());
     }
 }

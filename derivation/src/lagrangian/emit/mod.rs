@@ -335,7 +335,8 @@ pub fn emit(b: &mut Built) -> TokenStream {
     let functions = functions::items(&cx, &codes);
     let linearization = linearization::items(&cx, &codes);
     let outputs = outputs::items(&cx, &codes);
-    let constants = model_type::constants(b, &codes);
+    let fingerprint = super::runtime::fingerprint(&super::runtime::listing(b));
+    let constants = model_type::constants(b, &codes, fingerprint);
     let model_impl = model_impl::item(&cx, b, &text);
     let np = b.declarations.parameters.len();
     let p = &b.programs;

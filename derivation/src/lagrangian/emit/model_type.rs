@@ -38,7 +38,7 @@ pub fn item(cx: &Context, b: &Built) -> TokenStream {
 }
 
 /// `Q_*`, `CHANNEL_*` and `OUTPUT_*` index constants and `OPERATION_COUNTS`.
-pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
+pub fn constants(b: &Built, codes: &Codes, fingerprint: u64) -> TokenStream {
     let mut t = TokenStream::new();
     for (i, d) in b.declarations.coordinates.iter().enumerate() {
         let cn = d.name.to_string();
@@ -82,6 +82,13 @@ pub fn constants(b: &Built, codes: &Codes) -> TokenStream {
         quote!((#f, #lit))
     })
     .collect();
+    let fingerprint = Literal::u64_unsuffixed(fingerprint);
+    t.extend(quote! {
+        /// The fingerprint of this model's straight-line programs
+        /// (`derivation::lagrangian::runtime::fingerprint` of their listing): a model loaded
+        /// from the same definition at run time builds the same programs, with this fingerprint.
+        pub const PROGRAMS_FINGERPRINT: u64 = #fingerprint;
+    });
     t.extend(quote! {
         /// Operation count of each generated function (binary `+ - * /`, negations and
         /// calls count one; integer powers count their multiplications).
