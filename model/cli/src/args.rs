@@ -5,6 +5,7 @@ use std::path::PathBuf;
 use clap::builder::PossibleValue;
 use clap::{Args, Parser, Subcommand, ValueEnum};
 
+use model::models::CATALOG;
 use thesis::study::{
     ModelKind, FIT_INITIAL_BETA_N_CM, RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO,
 };
@@ -32,6 +33,9 @@ pub struct Cli {
 pub enum Command {
     /// Print the derived equations of motion (Table 3 layout) or their linearization (Table 4).
     Equations(EquationsArgs),
+    /// The linear matrices M0, C0, K0, B0 and the static residual r0 at the operating point,
+    /// with their units.
+    Linearize(LinearizeArgs),
     /// List the helmet cases and the combined head/helmet properties (Tables 5 and 6).
     Cases(OutputArgs),
     /// Static spring constants next to Table 7's printed values.
@@ -72,17 +76,34 @@ pub struct OutputArgs {
     pub json: Option<PathBuf>,
 }
 
-/// Which model: a [`ModelKind`] as `--model` spells it; the values are [`ModelKind::ALL`].
+/// A model `--model` names: one of the thesis's models under its helmet cases
+/// ([`ModelKind::ALL`]: `1dof`, `4dof`, `6dof`), or a catalog model by its name
+/// (`model::models::CATALOG`: `HeadNeck4`, `Chain3`, ...; also in snake case, `chain3`) with
+/// its declared defaults.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub struct ModelArg(pub ModelKind);
+pub enum ModelArg {
+    /// A thesis model under the helmet cases.
+    Thesis(ModelKind),
+    /// The catalog model of this name.
+    Catalog(&'static str),
+}
 
-/// [`ModelKind::ALL`] as command-line values (a `const` loop: `array::map` is not `const`).
-const MODEL_ARGS: [ModelArg; ModelKind::ALL.len()] = {
-    let mut values = [ModelArg(ModelKind::ALL[0]); ModelKind::ALL.len()];
+/// The number of `--model` values.
+const MODEL_ARG_COUNT: usize = ModelKind::ALL.len() + CATALOG.len();
+
+/// Every `--model` value: the thesis's models, then the catalog's (a `const` loop:
+/// `array::map` is not `const`).
+const MODEL_ARGS: [ModelArg; MODEL_ARG_COUNT] = {
+    let mut values = [ModelArg::Thesis(ModelKind::ALL[0]); MODEL_ARG_COUNT];
     let mut i = 0;
-    while i < values.len() {
-        values[i] = ModelArg(ModelKind::ALL[i]);
+    while i < ModelKind::ALL.len() {
+        values[i] = ModelArg::Thesis(ModelKind::ALL[i]);
         i += 1;
+    }
+    let mut k = 0;
+    while k < CATALOG.len() {
+        values[ModelKind::ALL.len() + k] = ModelArg::Catalog(CATALOG[k].name);
+        k += 1;
     }
     values
 };
@@ -93,16 +114,60 @@ impl ValueEnum for ModelArg {
     }
 
     fn to_possible_value(&self) -> Option<PossibleValue> {
-        Some(PossibleValue::new(self.0.name()).help(self.0.describe()))
+        Some(match self {
+            ModelArg::Thesis(kind) => PossibleValue::new(kind.name()).help(format!(
+                "{} under the thesis's helmet cases (--case)",
+                kind.describe()
+            )),
+            ModelArg::Catalog(name) => {
+                let k = CATALOG.iter().position(|e| e.name == *name)?;
+                PossibleValue::new(*name)
+                    .alias(catalog_keys()[k].as_str())
+                    .help(format!(
+                        "{} coordinates, its declared defaults",
+                        CATALOG[k].dof
+                    ))
+            }
+        })
     }
+}
+
+/// The catalog's names in snake case (`head_neck4`), the aliases of `--model`'s values.
+fn catalog_keys() -> &'static [String] {
+    static KEYS: std::sync::OnceLock<Vec<String>> = std::sync::OnceLock::new();
+    KEYS.get_or_init(|| CATALOG.iter().map(|e| e.key()).collect())
+}
+
+/// Which model a command analyses: `--model NAME` or `--model-file FILE`.
+#[derive(Debug, Args, Clone, Default)]
+pub struct ModelArgs {
+    /// The model: 1dof, 4dof or 6dof (the thesis's models under the helmet cases of --case;
+    /// the command's default), or a catalog model by name (HeadNeck4, HeadNeck6,
+    /// HeadNeck4Exact, ThetaH1, Chain1 to Chain4) with its declared defaults and operating
+    /// point, overridden by --params.
+    #[arg(
+        long,
+        value_enum,
+        ignore_case = true,
+        value_name = "NAME",
+        hide_possible_values = true
+    )]
+    pub model: Option<ModelArg>,
+    /// A model written in the lagrangian! language (docs/GRAMMAR.md), derived when the command
+    /// runs: no Rust build. A Rust file with lagrangian! invocations is read too.
+    #[arg(long, value_name = "FILE", conflicts_with = "model")]
+    pub model_file: Option<PathBuf>,
+    /// Which model of --model-file, when the file defines several.
+    #[arg(long, value_name = "NAME", requires = "model_file")]
+    pub model_name: Option<String>,
 }
 
 /// `equations`.
 #[derive(Debug, Args)]
 pub struct EquationsArgs {
-    /// Which model.
-    #[arg(long, value_enum, default_value = "4dof")]
-    pub model: ModelArg,
+    /// Which model (default 4dof).
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// The linearized equations (Table 4 layout) instead of the nonlinear ones.
     #[arg(long)]
     pub linear: bool,
@@ -111,20 +176,32 @@ pub struct EquationsArgs {
     pub latex: bool,
 }
 
-/// The case and spring selection shared by the dynamic analyses.
+/// The model, case and spring selection shared by the dynamic analyses.
 #[derive(Debug, Args, Clone)]
 pub struct CaseArgs {
-    /// Helmet case: center, high (top), front, side or heavy (2.95 kg).
-    #[arg(long, default_value = "center")]
-    pub case: String,
-    /// Which model.
-    #[arg(long, value_enum, default_value = "4dof")]
-    pub model: ModelArg,
+    /// Helmet case of the thesis's models: center (the default), high (top), front, side or
+    /// heavy (2.95 kg).
+    #[arg(long)]
+    pub case: Option<String>,
+    /// Which model (default 4dof).
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// Head flexion spring beta_thetaH, N*cm/rad; a unit may be given (`15N*m/rad`). Default:
     /// the value that puts the head-bobbing mode at 5 Hz.
     #[arg(long, allow_hyphen_values = true, value_name = "N*cm/rad",
           value_parser = units::rotational_stiffness)]
     pub beta: Option<f64>,
+}
+
+/// `linearize`.
+#[derive(Debug, Args)]
+pub struct LinearizeArgs {
+    /// Model, case and spring.
+    #[command(flatten)]
+    pub case: CaseArgs,
+    /// Machine-readable output: one row per matrix entry with its unit.
+    #[command(flatten)]
+    pub out: OutputArgs,
 }
 
 /// `modes`.
@@ -133,10 +210,10 @@ pub struct ModesArgs {
     /// Case and spring.
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Modal damping ratio for the damped modes (the thesis recommends about 0.19).
-    #[arg(long, allow_negative_numbers = true, value_name = "RATIO",
-          default_value_t = THESIS_MODAL_DAMPING_RATIO)]
-    pub damping: f64,
+    /// Modal damping ratio for the damped modes (default 0.19, the thesis's recommendation;
+    /// a model that declares a dissipation function is damped by it unless this is given).
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
+    pub damping: Option<f64>,
     /// Machine-readable output.
     #[command(flatten)]
     pub out: OutputArgs,
@@ -148,13 +225,18 @@ pub struct FrfArgs {
     /// Case and spring.
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Modal damping ratio.
-    #[arg(long, allow_negative_numbers = true, value_name = "RATIO",
-          default_value_t = THESIS_MODAL_DAMPING_RATIO)]
-    pub damping: f64,
-    /// Base excitation channel: x, y or z.
-    #[arg(long, default_value = "z", value_name = "x|y|z")]
-    pub channel: String,
+    /// Modal damping ratio (default 0.19; a model that declares a dissipation function is
+    /// damped by it unless this is given).
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
+    pub damping: Option<f64>,
+    /// Base excitation channel: x, y or z for the thesis's models (default z); a model's own
+    /// channel name otherwise (default: `[analysis] channel` of --params, else its first).
+    #[arg(long, value_name = "NAME")]
+    pub channel: Option<String>,
+    /// The outputs whose transmissibility to report, comma-separated (default: `[analysis]
+    /// outputs` of --params, else every output; the thesis's models report the head's).
+    #[arg(long, value_name = "NAMES", value_delimiter = ',')]
+    pub outputs: Vec<String>,
     /// Refused: the old name of `--channel`.
     #[command(flatten)]
     pub old_input: OldInput,
@@ -306,12 +388,13 @@ pub struct OneeqArgs {
 /// `fit`.
 #[derive(Debug, Args)]
 pub struct FitArgs {
-    /// Helmet case whose model is fitted (its parameters are the start and the fixed values).
-    #[arg(long, default_value = "center")]
-    pub case: String,
-    /// Which model (the 1-DOF model by default: `fit` fitted only it before the general fit).
-    #[arg(long, value_enum, default_value = "1dof")]
-    pub model: ModelArg,
+    /// Helmet case whose model is fitted (its parameters are the start and the fixed values;
+    /// default center), for the thesis's models.
+    #[arg(long)]
+    pub case: Option<String>,
+    /// Which model (default 1dof: `fit` fitted only it before the general fit).
+    #[command(flatten)]
+    pub model: ModelArgs,
     /// The free parameters, comma-separated: any of the model's parameters (`headneck fit
     /// --model 4dof --free help` lists them), `zeta` (modal damping ratio), `alpha` and
     /// `beta` (Rayleigh damping, 1/s and s) and `input_gain` (a real factor on the response).
@@ -475,6 +558,15 @@ pub struct SensitivityArgs {
 /// `report`.
 #[derive(Debug, Args)]
 pub struct ReportArgs {
+    /// Which model: without one, the report of the thesis's case study; with `--model NAME`
+    /// (a catalog model) or `--model-file FILE`, the report of that model at its parameters
+    /// (--params) and operating point.
+    #[command(flatten)]
+    pub model: ModelArgs,
+    /// With a model: a sweep specification (TOML, as `sweep --spec`) whose population bands
+    /// the report draws.
+    #[arg(long, value_name = "FILE")]
+    pub sweep: Option<PathBuf>,
     /// Output directory. The report is built beside it and moved into place whole; an empty
     /// directory or an earlier report there is replaced.
     #[arg(long, value_name = "DIR")]

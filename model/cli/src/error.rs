@@ -9,6 +9,9 @@ use std::fmt;
 pub struct CliError {
     message: String,
     source: Option<Box<dyn Error + Send + Sync + 'static>>,
+    /// The message is already rendered as the compiler renders errors (`error: ...` with
+    /// `--> file:line:col` and a caret), so it is printed as it is.
+    rendered: bool,
 }
 
 impl CliError {
@@ -17,7 +20,23 @@ impl CliError {
         CliError {
             message: message.into(),
             source: None,
+            rendered: false,
         }
+    }
+
+    /// A failure whose message is already rendered as the compiler renders errors (a model
+    /// file's diagnostics): printed as it is, without another `error: `.
+    pub fn rendered(source: impl Error + Send + Sync + 'static) -> Self {
+        CliError {
+            message: source.to_string(),
+            source: Some(Box::new(source)),
+            rendered: true,
+        }
+    }
+
+    /// Whether the message is printed as it is (see [`CliError::rendered`]).
+    pub fn is_rendered(&self) -> bool {
+        self.rendered
     }
 
     /// A failure of `source`, reported with `context` in front: `context: source`.
@@ -25,6 +44,7 @@ impl CliError {
         CliError {
             message: format!("{context}: {source}"),
             source: Some(Box::new(source)),
+            rendered: false,
         }
     }
 
@@ -33,6 +53,7 @@ impl CliError {
         CliError {
             message: format!("{source} ({hint})"),
             source: Some(Box::new(source)),
+            rendered: false,
         }
     }
 
@@ -41,6 +62,7 @@ impl CliError {
         CliError {
             message: source.to_string(),
             source: Some(Box::new(source)),
+            rendered: false,
         }
     }
 }

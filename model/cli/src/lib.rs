@@ -13,9 +13,11 @@ pub mod args;
 pub mod commands;
 pub mod config;
 mod error;
+pub mod model_params;
 pub mod output;
 pub mod plot;
 pub mod report;
+pub mod selection;
 pub mod table;
 pub mod units;
 
@@ -61,6 +63,10 @@ where
             Ok(()) => 0,
             Err(e) => stdout_failure(&e),
         },
+        Err(e) if e.is_rendered() => {
+            eprintln!("{e}");
+            1
+        }
         Err(e) => {
             eprintln!("error: {e}");
             1
@@ -101,17 +107,65 @@ pub fn inputs(cli: &Cli) -> Result<Inputs, CliError> {
     }
 }
 
+/// What every command of a run may need beside its own arguments: the parameter file, and
+/// whether to stay quiet.
+#[derive(Debug, Clone, Copy)]
+pub struct Run<'a> {
+    /// `--params`, if given.
+    pub params: Option<&'a std::path::Path>,
+    /// `--quiet`.
+    pub quiet: bool,
+}
+
+impl Run<'_> {
+    /// The parameter file's path and text, if one was given.
+    pub fn params_text(&self) -> Result<Option<(&std::path::Path, String)>, CliError> {
+        match self.params {
+            None => Ok(None),
+            Some(p) => Ok(Some((p, output::read(p, "parameter file")?))),
+        }
+    }
+}
+
+/// Whether the command analyses a model other than a thesis case model, whose parameter file
+/// is a model's (`[parameters]`, ...) rather than the thesis's.
+fn generic_model(command: &Command) -> bool {
+    use selection::is_generic;
+    match command {
+        Command::Equations(a) => is_generic(&a.model),
+        Command::Linearize(a) => is_generic(&a.case.model),
+        Command::Modes(a) => is_generic(&a.case.model),
+        Command::Frf(a) => is_generic(&a.case.model),
+        Command::Simulate(a) => is_generic(&a.case.model),
+        Command::Sensitivity(a) => is_generic(&a.case.model),
+        Command::Fit(a) => is_generic(&a.model),
+        Command::Report(a) => is_generic(&a.model),
+        _ => false,
+    }
+}
+
 /// Runs a parsed command and returns what it prints; `command_line` (the arguments it was
 /// parsed from, the program first) is what a report records as having made it.
 pub fn run(cli: &Cli, command_line: &[String]) -> Result<String, CliError> {
     use output::emit;
-    let inp = inputs(cli)?;
+    let run = Run {
+        params: cli.params.as_deref(),
+        quiet: cli.quiet,
+    };
+    // A thesis run reads the parameter file before anything else, as it always did; a
+    // model's parameter file is read against the model, once it is known.
+    let inp = if generic_model(&cli.command) {
+        Inputs::default()
+    } else {
+        inputs(cli)?
+    };
     match &cli.command {
-        Command::Equations(a) => Ok(commands::equations::run(a)),
+        Command::Equations(a) => commands::equations::run(a),
+        Command::Linearize(a) => commands::linearize::run(a, &inp, &run),
         Command::Cases(out) => emit(&commands::cases::table(&inp)?, out),
         Command::Statics(out) => emit(&commands::statics::table(&inp)?, out),
-        Command::Modes(a) => commands::modes::run(a, &inp),
-        Command::Frf(a) => commands::frf::run(a, &inp),
+        Command::Modes(a) => commands::modes::run(a, &inp, &run),
+        Command::Frf(a) => commands::frf::run(a, &inp, &run),
         Command::Simulate(a) => commands::simulate::run(a, &inp, cli.quiet),
         Command::Spectra(a) => commands::spectra::run(a),
         Command::Oneeq(a) => commands::oneeq::run(a, &inp),

@@ -13,4 +13,4 @@ mod unit;
 pub use convention::{convention, shown, ConventionUnit, Shown, CONVENTION};
 pub use dimension::Dimension;
 pub use quantity::{parse_quantity, parse_si, split_number, QuantityError};
-pub use unit::{Unit, UnitError, ATOM_LIST, STANDARD_GRAVITY_M_S2};
+pub use unit::{unit_of_suffix, Unit, UnitError, ATOM_LIST, STANDARD_GRAVITY_M_S2};

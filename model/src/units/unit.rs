@@ -396,3 +396,91 @@ mod tests {
         assert_eq!(Unit::none().suffix(), "");
     }
 }
+
+/// The unit a key or column suffix names (`_cm`, `_n_cm_per_rad`, `_kg_m2`, `_per_s`): the
+/// convention's suffixes first (so `_m_s2` is m/s^2, as the convention spells it), then any
+/// suffix [`Unit::suffix`] writes: atoms joined by `_`, a trailing digit a power, what follows
+/// `_per_` divided. `None` when it names no unit.
+pub fn unit_of_suffix(suffix: &str) -> Option<Unit> {
+    if let Some(c) = super::convention::CONVENTION
+        .iter()
+        .find(|c| !c.suffix.is_empty() && c.suffix == suffix)
+    {
+        return Unit::parse(c.written).ok();
+    }
+    let body = suffix.strip_prefix('_')?;
+    let (num, den) = match body.split_once("per") {
+        Some((n, d)) => (n.trim_end_matches('_'), Some(d.trim_start_matches('_'))),
+        None => (body, None),
+    };
+    let term = |t: &str| -> Option<String> {
+        let split = t.find(|c: char| c.is_ascii_digit()).unwrap_or(t.len());
+        let (atom, power) = t.split_at(split);
+        if atom.is_empty() || !power.chars().all(|c| c.is_ascii_digit()) {
+            return None;
+        }
+        Some(if power.is_empty() {
+            atom.to_string()
+        } else {
+            format!("{atom}^{power}")
+        })
+    };
+    let join = |part: &str| -> Option<String> {
+        part.split('_')
+            .filter(|t| !t.is_empty())
+            .map(term)
+            .collect::<Option<Vec<_>>>()
+            .map(|v| v.join("*"))
+    };
+    let n = join(num)?;
+    let written = match den {
+        Some(d) => {
+            let d = join(d)?;
+            if d.is_empty() {
+                return None;
+            }
+            let n = if n.is_empty() { "1".to_string() } else { n };
+            format!("{n}/({d})")
+        }
+        None if n.is_empty() => return None,
+        None => n,
+    };
+    Unit::parse(&written).ok()
+}
+
+#[cfg(test)]
+mod suffix_tests {
+    use super::*;
+
+    #[test]
+    fn suffixes_name_units() {
+        let dim = |s: &str| unit_of_suffix(s).map(|u| u.dimension);
+        assert_eq!(dim("_cm"), Some(Dimension::LENGTH));
+        assert_eq!(dim("_m_s2"), Some(Dimension::ACCELERATION));
+        assert_eq!(dim("_n_cm_per_rad"), Some(Dimension::ROTATIONAL_STIFFNESS));
+        assert_eq!(dim("_n_m_per_rad"), Some(Dimension::ROTATIONAL_STIFFNESS));
+        assert_eq!(dim("_kg_m2"), Some(Dimension::INERTIA));
+        assert_eq!(dim("_per_s"), Some(Dimension::FREQUENCY));
+        assert_eq!(dim("_n_s_per_m"), Some(Dimension::DAMPING));
+        assert_eq!(dim("_deg"), Some(Dimension::ANGLE));
+        assert_eq!(unit_of_suffix("_n_m_per_rad").unwrap().factor, 1.0);
+        assert!((unit_of_suffix("_n_cm_per_rad").unwrap().factor - 0.01).abs() < 1e-18);
+        for bad in ["", "_", "_furlong", "_per", "cm", "_theta_n_cm"] {
+            assert!(unit_of_suffix(bad).is_none(), "{bad}");
+        }
+        // every suffix the writer makes reads back as its unit
+        for u in [
+            "N * m * s / rad",
+            "kg*m^2",
+            "1/s",
+            "N/m",
+            "kg*cm^2",
+            "m/s^2",
+        ] {
+            let unit = Unit::parse(u).unwrap();
+            let back = unit_of_suffix(&unit.suffix()).unwrap();
+            assert_eq!(back.dimension, unit.dimension, "{u}");
+            assert!((back.factor / unit.factor - 1.0).abs() < 1e-12, "{u}");
+        }
+    }
+}

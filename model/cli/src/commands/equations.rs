@@ -1,36 +1,49 @@
-//! `headneck equations`: the derived equations of motion or their linearization.
+//! `headneck equations`: the derived equations of motion or their linearization, of any
+//! model.
 
-use thesis::study::{CaseModel, ModelVisitor};
+use model::dynamic::Equations;
+use thesis::study::{CaseModel, ModelKind, ModelVisitor};
 
 use crate::args::EquationsArgs;
+use crate::selection::{select, Selected};
+use crate::CliError;
 
 /// The equations the arguments ask for.
-pub fn run(a: &EquationsArgs) -> String {
-    a.model.0.visit(Equations {
-        linear: a.linear,
-        latex: a.latex,
+pub fn run(a: &EquationsArgs) -> Result<String, CliError> {
+    let text = |e: Equations| pick(e, a.linear, a.latex).to_string();
+    Ok(match select(&a.model, ModelKind::FourDof)? {
+        Selected::Thesis(kind) => text(kind.visit(Texts)),
+        Selected::Generic(g) => text(g.model().equations()),
     })
 }
 
-/// Picks one of a model's four generated texts.
-struct Equations {
-    linear: bool,
-    latex: bool,
+/// One of a model's four texts.
+fn pick(e: Equations<'_>, linear: bool, latex: bool) -> &str {
+    match (linear, latex) {
+        (false, false) => e.plain,
+        (false, true) => e.latex,
+        (true, false) => e.linear_plain,
+        (true, true) => e.linear_latex,
+    }
 }
 
-impl ModelVisitor for Equations {
-    type Output = String;
+/// A thesis model's four generated texts.
+struct Texts;
 
-    fn visit<M, const N: usize, const C: usize, const K: usize, const P: usize>(self) -> String
+impl ModelVisitor for Texts {
+    type Output = Equations<'static>;
+
+    fn visit<M, const N: usize, const C: usize, const K: usize, const P: usize>(
+        self,
+    ) -> Equations<'static>
     where
         M: CaseModel<N, C, K>,
     {
-        let text = match (self.linear, self.latex) {
-            (false, false) => M::EQUATIONS,
-            (false, true) => M::EQUATIONS_LATEX,
-            (true, false) => M::LINEAR_EQUATIONS,
-            (true, true) => M::LINEAR_EQUATIONS_LATEX,
-        };
-        text.to_string()
+        Equations {
+            plain: M::EQUATIONS,
+            latex: M::EQUATIONS_LATEX,
+            linear_plain: M::LINEAR_EQUATIONS,
+            linear_latex: M::LINEAR_EQUATIONS_LATEX,
+        }
     }
 }

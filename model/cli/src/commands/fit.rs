@@ -13,7 +13,7 @@ use thesis::fit::{declared_unit, fit_case, fittable, CaseFit, CaseFitRequest, Me
 use thesis::study::{Inputs, ModelKind};
 use thesis::units::n_cm_to_n_m;
 
-use super::{case_named, MAX_BETA_N_CM_PER_RAD};
+use super::MAX_BETA_N_CM_PER_RAD;
 use crate::args::FitArgs;
 use crate::output::{read, write_files};
 use crate::table::Table;
@@ -64,7 +64,12 @@ fn shown(declared: &str) -> Result<Shown, CliError> {
 
 /// Runs `fit`.
 pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
-    let kind = a.model.0;
+    let kind = match crate::selection::select(&a.model, ModelKind::OneDof)? {
+        crate::selection::Selected::Thesis(kind) => kind,
+        crate::selection::Selected::Generic(g) => {
+            return Err(CliError::msg(format!("fit of {}: pending", g.label())))
+        }
+    };
     if a.free.iter().any(|f| f == "help") {
         return Ok(format!(
             "the parameters of --model {} that --free accepts: {}\n",
@@ -79,7 +84,7 @@ pub fn run(a: &FitArgs, inp: &Inputs) -> Result<String, CliError> {
         ));
     };
     crate::output::refuse_overwriting_input(&a.out, "--data", Some(data_path))?;
-    let case = case_named(&a.case)?;
+    let case = super::case_of(&a.case)?;
     let axis = kind.axis_named(&a.channel).map_err(CliError::from_source)?;
     let mut free: Vec<String> = a.free.iter().map(|s| s.trim().to_string()).collect();
     if a.free_gain && !free.iter().any(|f| f == "input_gain") {
@@ -358,7 +363,7 @@ fn summary(
     let mut s = format!(
         "fitted {} model, case {}, {} per base {} acceleration ({} residuals, {} points)\n",
         kind.title(),
-        a.case,
+        a.case.as_deref().unwrap_or("center"),
         a.response,
         a.channel,
         match form {

@@ -5,6 +5,8 @@ pub mod cases;
 pub mod equations;
 pub mod fit;
 pub mod frf;
+pub mod generic;
+pub mod linearize;
 pub mod merge;
 pub mod modes;
 pub mod oneeq;
@@ -33,6 +35,11 @@ pub fn refuse_old_input(old: &OldInput, new: &str) -> Result<(), CliError> {
         ))),
         None => Ok(()),
     }
+}
+
+/// The case named on the command line (`--case`, default center).
+pub fn case_of(name: &Option<String>) -> Result<HelmetCase, CliError> {
+    case_named(name.as_deref().unwrap_or("center"))
 }
 
 /// The case named on the command line.

@@ -41,7 +41,7 @@ use model::ParameterSet;
 use thesis::study::{Axis, CaseModel, Inputs, ModelKind, ModelVisitor};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, damping_ratio, frequency_flag, spring_of};
+use super::{damping_ratio, frequency_flag, spring_of};
 use crate::args::SensitivityArgs;
 use crate::output::write_files;
 use crate::table::Table;
@@ -193,8 +193,16 @@ pub struct Request {
 
 /// Runs `sensitivity`.
 pub fn run(a: &SensitivityArgs, inp: &Inputs) -> Result<String, CliError> {
-    let case = case_named(&a.case.case)?;
-    let model = a.case.model.0;
+    let case = super::case_of(&a.case.case)?;
+    let model = match crate::selection::select(&a.case.model, ModelKind::FourDof)? {
+        crate::selection::Selected::Thesis(kind) => kind,
+        crate::selection::Selected::Generic(g) => {
+            return Err(CliError::msg(format!(
+                "sensitivity of {}: pending",
+                g.label()
+            )))
+        }
+    };
     let request = request_of(a, model)?;
     let spring = spring_of(&a.case)?;
     let props = inp.case_properties(case)?;

@@ -7,7 +7,7 @@ use model::models::HeadNeck4;
 use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
 use thesis::units::n_m_to_n_cm;
 
-use super::{case_named, frequency_flag, refuse_old_input, spring_of, MAX_BASE_ACCELERATION_M_S2};
+use super::{frequency_flag, refuse_old_input, spring_of, MAX_BASE_ACCELERATION_M_S2};
 use crate::args::SimulateArgs;
 use crate::output::{progress, read, write_files};
 use crate::table::Table;
@@ -22,12 +22,18 @@ const MAX_RANDOM_RATE_HZ: f64 = 1000.0;
 pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
     refuse_old_input(&a.old_input, "--channel")?;
     crate::output::refuse_overwriting_input(&a.out, "--record", a.record.as_deref())?;
-    if a.case.model.0 != ModelKind::FourDof {
+    let kind = match crate::selection::select(&a.case.model, ModelKind::FourDof)? {
+        crate::selection::Selected::Thesis(kind) => kind,
+        crate::selection::Selected::Generic(g) => {
+            return Err(CliError::msg(format!("simulate of {}: pending", g.label())))
+        }
+    };
+    if kind != ModelKind::FourDof {
         return Err(CliError::msg(
             "simulate runs the 4-DOF model (HeadNeck4): --model must be 4dof",
         ));
     }
-    let case = case_named(&a.case.case)?;
+    let case = super::case_of(&a.case.case)?;
     let spring = spring_of(&a.case)?;
     let (base, what) = base_motion(a)?;
     let spinner = progress(quiet, None, "simulating");

@@ -24,7 +24,7 @@ pub use constants::{
     FIT_INITIAL_BETA_N_CM, HEAD_BOBBING_FREQUENCY_HZ, RESPONSE_BAND_HZ, THESIS_MODAL_DAMPING_RATIO,
 };
 pub use inputs::Inputs;
-pub use model::{Axis, CaseModel, ModelKind, ModelVisitor};
+pub use model::{Axis, CaseModel, CasePoint, ModelKind, ModelVisitor};
 pub use modes::{case_modes, tuned_case, CaseModes, HeadSpring, TunedCase};
 pub use oneeq::{
     b22, consistent_inputs, first_table7_row, oneeq_comparison, oneeq_consistent_runs, oneeq_run,

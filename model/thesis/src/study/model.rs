@@ -10,6 +10,7 @@ use nalgebra::SVector;
 
 use crate::case::{Assumptions, CaseProperties};
 use crate::helmet_study::StudyError;
+use model::dynamic::DynModel;
 use model::models::{HeadNeck4, HeadNeck6, ThetaH1};
 use model::runtime::LinearSensitivity;
 use model::Model;
@@ -291,6 +292,76 @@ impl ModelKind {
                 name: name.to_string(),
                 model: self,
             })
+    }
+}
+
+/// A helmet case's model as any tool sees it: the catalog model behind a [`ModelKind`], the
+/// case's parameters in its declaration order, its geometric operating point, and the head
+/// spring they were built with.
+#[derive(Clone)]
+pub struct CasePoint {
+    /// The model (its compiled catalog entry).
+    pub model: &'static dyn DynModel,
+    /// The case's parameter values, declaration order, SI.
+    pub parameters: Vec<f64>,
+    /// The case's geometric operating point.
+    pub q0: Vec<f64>,
+    /// `beta_thetaH`, N·m/rad.
+    pub beta: f64,
+}
+
+impl ModelKind {
+    /// The catalog model behind this kind, as a [`DynModel`].
+    pub fn dynamic(self) -> &'static dyn DynModel {
+        struct Name;
+        impl ModelVisitor for Name {
+            type Output = &'static str;
+            fn visit<M, const N: usize, const C: usize, const K: usize, const P: usize>(
+                self,
+            ) -> &'static str
+            where
+                M: CaseModel<N, C, K>,
+            {
+                M::NAME
+            }
+        }
+        let name = self.visit(Name);
+        match model::models::catalog::dynamic(name) {
+            Some(m) => m,
+            // every study model is a catalog model (tested below)
+            None => unreachable!("{name} is a catalog model"),
+        }
+    }
+
+    /// The case's parameters (spring `beta`, N·m/rad) and geometric operating point under this
+    /// model.
+    pub fn case_point(self, p: &CaseProperties, beta: f64, a: &Assumptions) -> CasePoint {
+        struct Point<'a> {
+            p: &'a CaseProperties,
+            beta: f64,
+            a: &'a Assumptions,
+        }
+        impl ModelVisitor for Point<'_> {
+            type Output = (Vec<f64>, Vec<f64>);
+            fn visit<M, const N: usize, const C: usize, const K: usize, const P: usize>(
+                self,
+            ) -> Self::Output
+            where
+                M: CaseModel<N, C, K>,
+            {
+                let params = M::parameters(self.p, self.beta, self.a);
+                let mut values = vec![0.0; <M::Parameters as model::ParameterSet>::NAMES.len()];
+                model::ParameterSet::write_values(&params, &mut values);
+                (values, M::operating_point(self.p).as_slice().to_vec())
+            }
+        }
+        let (parameters, q0) = self.visit(Point { p, beta, a });
+        CasePoint {
+            model: self.dynamic(),
+            parameters,
+            q0,
+            beta,
+        }
     }
 }
 
