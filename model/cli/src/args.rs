@@ -36,6 +36,9 @@ pub enum Command {
     /// The linear matrices M0, C0, K0, B0 and the static residual r0 at the operating point,
     /// with their units.
     Linearize(LinearizeArgs),
+    /// Derive a model file (the lagrangian! language) and write what it generates: the Rust
+    /// the macro would compile, the straight-line programs, or a summary.
+    Derive(DeriveArgs),
     /// List the helmet cases and the combined head/helmet properties (Tables 5 and 6).
     Cases(OutputArgs),
     /// Static spring constants next to Table 7's printed values.
@@ -193,6 +196,37 @@ pub struct CaseArgs {
     pub beta: Option<f64>,
 }
 
+/// What `derive` writes.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum EmitArg {
+    /// The Rust the `lagrangian!` macro generates from the definition (pretty-printed): paste
+    /// the definition into a `lagrangian! { ... }` of a crate that depends on `model` to
+    /// compile it.
+    Rust,
+    /// Every straight-line program as text (what the compiled code and the run-time tapes
+    /// evaluate).
+    Listing,
+    /// The model's name, sizes, declarations and operation counts.
+    Summary,
+}
+
+/// `derive`.
+#[derive(Debug, Args)]
+pub struct DeriveArgs {
+    /// The model file.
+    #[arg(value_name = "FILE")]
+    pub file: PathBuf,
+    /// Which model of the file, when it defines several.
+    #[arg(long, value_name = "NAME")]
+    pub name: Option<String>,
+    /// What to write.
+    #[arg(long, value_enum, default_value = "summary")]
+    pub emit: EmitArg,
+    /// Write it to this file instead of standard output.
+    #[arg(long, value_name = "FILE")]
+    pub out: Option<PathBuf>,
+}
+
 /// `linearize`.
 #[derive(Debug, Args)]
 pub struct LinearizeArgs {
@@ -262,11 +296,12 @@ pub struct SimulateArgs {
     /// Case and spring (the simulation uses the 4-DOF model).
     #[command(flatten)]
     pub case: CaseArgs,
-    /// Base excitation channel: x, y or z. The run starts at rest in the static equilibrium of
-    /// HeadNeck4's zero-neutral-angle springs, which is (nearly) upright, where z barely excites
-    /// flexion (it enters through sin theta); hence the default x.
-    #[arg(long, default_value = "x", value_name = "x|y|z")]
-    pub channel: String,
+    /// Base excitation channel: x, y or z for the thesis's model (default x: the run starts at
+    /// rest in the static equilibrium of HeadNeck4's zero-neutral-angle springs, which is
+    /// nearly upright, where z barely excites flexion, through sin theta); a model's own
+    /// channel name otherwise (default: `[analysis] channel` of --params, else its first).
+    #[arg(long, value_name = "NAME")]
+    pub channel: Option<String>,
     /// Refused: the old name of `--channel`.
     #[command(flatten)]
     pub old_input: OldInput,
@@ -304,6 +339,11 @@ pub struct SimulateArgs {
     /// else `base_a<channel>_m_s2` (simulate's base acceleration along --channel).
     #[arg(long, value_name = "NAME", requires = "record")]
     pub record_column: Option<String>,
+    /// Where a catalog model or a model file starts, at rest: its static equilibrium found
+    /// from its operating point (the default), or the operating point itself (a posture that
+    /// is not an equilibrium then moves on its own).
+    #[arg(long, value_enum, value_name = "equilibrium|operating-point")]
+    pub start: Option<StartArg>,
     /// Duration, s.
     #[arg(long, allow_negative_numbers = true, value_name = "s",
           value_parser = units::time, default_value_t = 5.0)]
@@ -316,6 +356,15 @@ pub struct SimulateArgs {
     /// `spectra --record`).
     #[command(flatten)]
     pub out: OutputArgs,
+}
+
+/// Where `simulate` starts a model that is not a thesis case model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum StartArg {
+    /// At rest in the static equilibrium found from the operating point.
+    Equilibrium,
+    /// At rest at the operating point itself.
+    OperatingPoint,
 }
 
 /// The retired `--input` flag, which meant a channel in `frf` and `simulate` and a file in

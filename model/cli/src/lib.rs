@@ -162,11 +162,12 @@ pub fn run(cli: &Cli, command_line: &[String]) -> Result<String, CliError> {
     match &cli.command {
         Command::Equations(a) => commands::equations::run(a),
         Command::Linearize(a) => commands::linearize::run(a, &inp, &run),
+        Command::Derive(a) => commands::derive::run(a),
         Command::Cases(out) => emit(&commands::cases::table(&inp)?, out),
         Command::Statics(out) => emit(&commands::statics::table(&inp)?, out),
         Command::Modes(a) => commands::modes::run(a, &inp, &run),
         Command::Frf(a) => commands::frf::run(a, &inp, &run),
-        Command::Simulate(a) => commands::simulate::run(a, &inp, cli.quiet),
+        Command::Simulate(a) => commands::simulate::run(a, &inp, &run),
         Command::Spectra(a) => commands::spectra::run(a),
         Command::Oneeq(a) => commands::oneeq::run(a, &inp),
         Command::Fit(a) => commands::fit::run(a, &inp),

@@ -2,6 +2,7 @@
 
 use std::fmt;
 
+use crate::analysis::simulate::SimulationError;
 use crate::analysis::statics::EquilibriumError;
 use crate::analysis::AnalysisError;
 use crate::ModelError;
@@ -17,6 +18,8 @@ pub enum StudyError {
     Analysis(AnalysisError),
     /// The operating point is unstable, so it has no steady response.
     Unstable(AnalysisError),
+    /// A simulation failed.
+    Simulation(SimulationError),
     /// A request names something the model does not have, or is out of range.
     Invalid(String),
 }
@@ -28,6 +31,7 @@ impl fmt::Display for StudyError {
             StudyError::Equilibrium(e) => write!(f, "the static equilibrium: {e}"),
             StudyError::Analysis(e) => write!(f, "{e}"),
             StudyError::Unstable(e) => write!(f, "{e}: it has no steady response"),
+            StudyError::Simulation(e) => write!(f, "{e}"),
             StudyError::Invalid(s) => f.write_str(s),
         }
     }
@@ -39,6 +43,7 @@ impl std::error::Error for StudyError {
             StudyError::Model(e) => Some(e),
             StudyError::Equilibrium(e) => Some(e),
             StudyError::Analysis(e) | StudyError::Unstable(e) => Some(e),
+            StudyError::Simulation(e) => Some(e),
             StudyError::Invalid(_) => None,
         }
     }

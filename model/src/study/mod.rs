@@ -8,8 +8,10 @@ mod error;
 mod modes;
 mod response;
 mod setup;
+mod time;
 
 pub use error::StudyError;
 pub use modes::{modes, ModesReport};
 pub use response::{peak, response, Peak, ResponseReport, ResponseRequest};
 pub use setup::{OperatingPoint, Setup, EQUILIBRIUM_RESIDUAL};
+pub use time::{time_history, Start, TimeHistory};

@@ -2,6 +2,7 @@
 //! typed result; the shared argument handling is here.
 
 pub mod cases;
+pub mod derive;
 pub mod equations;
 pub mod fit;
 pub mod frf;

@@ -4,30 +4,45 @@ use model::analysis::csv::{read_numeric_csv, Columns};
 use model::analysis::simulate::{BaseMotion, Channel, Record, SimulationError, SimulationOptions};
 use model::analysis::spectra::band_limited_noise;
 use model::models::HeadNeck4;
-use thesis::study::{time_history, Axis, CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
+use thesis::study::{CaseModel, Inputs, ModelKind, StudyError, TimeHistory};
 use thesis::units::n_m_to_n_cm;
 
+use model::analysis::simulate::DynBaseMotion;
+use model::study::{time_history, OperatingPoint, Start};
+
+use super::generic;
 use super::{frequency_flag, refuse_old_input, spring_of, MAX_BASE_ACCELERATION_M_S2};
-use crate::args::SimulateArgs;
+use crate::args::{SimulateArgs, StartArg};
 use crate::output::{progress, read, write_files};
+use crate::selection::{refuse_case_flags, select, Generic, Selected};
 use crate::table::Table;
 use crate::units::{quantity, readable, Dimension, STANDARD_GRAVITY_M_S2};
-use crate::CliError;
+use crate::{CliError, Run};
 
 /// The highest sampling rate of the random excitation, Hz: above the band of interest, and it
 /// bounds the record's length for small `--step`.
 const MAX_RANDOM_RATE_HZ: f64 = 1000.0;
 
+/// The thesis model's channel name, `--channel` or x.
+fn thesis_channel(a: &SimulateArgs) -> &str {
+    a.channel.as_deref().unwrap_or("x")
+}
+
 /// Runs `simulate`.
-pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliError> {
+pub fn run(a: &SimulateArgs, inp: &Inputs, run: &Run) -> Result<String, CliError> {
     refuse_old_input(&a.old_input, "--channel")?;
     crate::output::refuse_overwriting_input(&a.out, "--record", a.record.as_deref())?;
-    let kind = match crate::selection::select(&a.case.model, ModelKind::FourDof)? {
-        crate::selection::Selected::Thesis(kind) => kind,
-        crate::selection::Selected::Generic(g) => {
-            return Err(CliError::msg(format!("simulate of {}: pending", g.label())))
-        }
+    let kind = match select(&a.case.model, ModelKind::FourDof)? {
+        Selected::Thesis(kind) => kind,
+        Selected::Generic(g) => return generic_simulate(a, &g, run),
     };
+    let quiet = run.quiet;
+    if a.start.is_some() {
+        return Err(CliError::msg(
+            "--start applies to the catalog's models and model files; the thesis's 4dof run \
+             starts at rest in its static equilibrium",
+        ));
+    }
     if kind != ModelKind::FourDof {
         return Err(CliError::msg(
             "simulate runs the 4-DOF model (HeadNeck4): --model must be 4dof",
@@ -37,9 +52,9 @@ pub fn run(a: &SimulateArgs, inp: &Inputs, quiet: bool) -> Result<String, CliErr
     let spring = spring_of(&a.case)?;
     let (base, what) = base_motion(a)?;
     let spinner = progress(quiet, None, "simulating");
-    let run = time_history(inp, case, spring, &base, &options(a));
+    let history = thesis::study::time_history(inp, case, spring, &base, &options(a));
     spinner.finish_and_clear();
-    let h = run.map_err(|e| match e {
+    let h = history.map_err(|e| match e {
         StudyError::UnstableStart(_) => CliError::with_hint(e, "raise --beta"),
         e => CliError::from(e),
     })?;
@@ -73,7 +88,7 @@ fn still_warning(a: &SimulateArgs, peak: f64) -> String {
     if peak >= NO_RESPONSE_RAD {
         return String::new();
     }
-    let why = if a.channel == "z" {
+    let why = if thesis_channel(a) == "z" {
         "the run starts at the nearly upright static equilibrium, where z motion enters head \
          flexion only through sin(theta); use --channel x for a flexion response"
     } else {
@@ -149,9 +164,18 @@ fn table(h: &TimeHistory, base: &BaseMotion<3>) -> Table {
 
 /// The base motion of a `simulate` run and its description.
 pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError> {
-    let axis = ModelKind::FourDof.axis_named(&a.channel)?;
+    let axis = ModelKind::FourDof.axis_named(thesis_channel(a))?;
     let ch = <HeadNeck4 as CaseModel<4, 3, 6>>::channel(axis)
         .ok_or_else(|| CliError::msg(format!("HeadNeck4 has no channel along {}", axis.name())))?;
+    let (channel, what) = excitation_of(a, axis.name())?;
+    let mut channels = [Channel::Zero, Channel::Zero, Channel::Zero];
+    channels[ch] = channel;
+    Ok((BaseMotion { channels }, what))
+}
+
+/// The one excitation of the flags, checked, and its description along the channel named
+/// `channel`.
+fn excitation_of(a: &SimulateArgs, channel: &str) -> Result<(Channel, String), CliError> {
     options(a).validate().map_err(flag_error)?;
     let given = [a.sine.is_some(), a.random.is_some(), a.record.is_some()]
         .iter()
@@ -170,11 +194,119 @@ pub fn base_motion(a: &SimulateArgs) -> Result<(BaseMotion<3>, String), CliError
     if let Some(rms) = a.random {
         base_acceleration("--random", rms)?;
     }
-    let channel = excitation(a)?;
-    let what = describe(a, axis, &channel);
-    let mut channels = [Channel::Zero, Channel::Zero, Channel::Zero];
-    channels[ch] = channel;
-    Ok((BaseMotion { channels }, what))
+    let excitation = excitation(a)?;
+    let what = describe(a, channel, &excitation);
+    Ok((excitation, what))
+}
+
+/// `simulate` of a catalog model or a model file: from rest at its static equilibrium (found
+/// from its operating point), one channel excited.
+fn generic_simulate(a: &SimulateArgs, g: &Generic, run: &Run) -> Result<String, CliError> {
+    let m = g.model();
+    refuse_case_flags(&g.label(), a.case.case.as_deref(), a.case.beta)?;
+    let params = generic::parameters(m, run)?;
+    let guess = match &params.operating_point {
+        OperatingPoint::Declared => m.description().operating_point.to_vec(),
+        OperatingPoint::Given(q) | OperatingPoint::Equilibrium { guess: q } => q.clone(),
+    };
+    let c = generic::channel(m, a.channel.as_deref(), &params)?;
+    let d = m.description();
+    let (excitation, what) = excitation_of(a, &d.channels[c].name)?;
+    let mut base = DynBaseMotion::at_rest(m.channel_count());
+    base.channels[c] = excitation;
+    let spinner = progress(run.quiet, None, "simulating");
+    let start = match a.start {
+        Some(StartArg::OperatingPoint) => Start::Given,
+        _ => Start::Equilibrium,
+    };
+    let h = time_history(m, &params.values, &guess, start, &base, &options(a));
+    spinner.finish_and_clear();
+    let h = h.map_err(|e| match e {
+        model::study::StudyError::Unstable(_) => CliError::with_hint(
+            e,
+            "the static equilibrium near the operating point is unstable: stiffen the springs \
+             in --params",
+        ),
+        e => CliError::from_source(e),
+    })?;
+    write_files(&generic_table(m, &h, &base), &a.out)?;
+    let traj = &h.trajectory;
+    let mut text = format!(
+        "{}: from rest at {} q = ({}), {what}, {} s\n{} samples, {} steps accepted, {} \
+         rejected\n",
+        g.label(),
+        match start {
+            Start::Equilibrium => "its static equilibrium",
+            Start::Given => "its operating point",
+        },
+        d.coordinates
+            .iter()
+            .zip(&h.equilibrium)
+            .map(|(c, v)| format!("{} {}", c.name, generic::with_unit(*v, &c.unit)))
+            .collect::<Vec<_>>()
+            .join(", "),
+        readable(a.duration),
+        traj.len(),
+        traj.stats.accepted_steps,
+        traj.stats.rejected_steps,
+    );
+    for (i, c) in d.coordinates.iter().enumerate() {
+        text.push_str(&format!(
+            "peak |{} - {}_start| = {}\n",
+            c.name,
+            c.name,
+            generic::with_unit(h.peak_deviation(i), &c.unit)
+        ));
+    }
+    Ok(text)
+}
+
+/// The time history of any model: the base acceleration of every channel, the coordinates and
+/// the outputs' accelerations, each column named with its unit.
+fn generic_table(
+    m: &dyn model::dynamic::DynModel,
+    h: &model::study::TimeHistory,
+    base: &DynBaseMotion,
+) -> Table {
+    let d = m.description();
+    // the unit of a declared unit per s^2, as a column suffix and a factor
+    let acceleration = |unit: &str| generic::shown_unit(&format!("{unit}/s^2"));
+    let mut header = vec!["time_s".to_string()];
+    let mut factors = Vec::new();
+    for c in d.channels.iter() {
+        let a = acceleration(&c.unit);
+        header.push(format!("base_a{}{}", generic::column(&c.name), a.suffix));
+        factors.push(a.per_declared);
+    }
+    for c in d.coordinates.iter() {
+        let s = generic::shown_unit(&c.unit);
+        header.push(format!("{}{}", generic::column(&c.name), s.suffix));
+        factors.push(s.per_declared);
+    }
+    for o in d.outputs.iter() {
+        let a = acceleration(&o.unit);
+        header.push(format!(
+            "{}_acceleration{}",
+            generic::column(&o.name),
+            a.suffix
+        ));
+        factors.push(a.per_declared);
+    }
+    let hdr: Vec<&str> = header.iter().map(String::as_str).collect();
+    let mut t = Table::new(&hdr);
+    let traj = &h.trajectory;
+    for k in 0..traj.len() {
+        let b = base.at(traj.time[k]);
+        let values = b
+            .acceleration
+            .iter()
+            .chain(traj.q[k].iter())
+            .chain(traj.outputs[k].acceleration.iter());
+        let mut row = vec![format!("{:.9}", traj.time[k])];
+        row.extend(values.zip(&factors).map(|(v, f)| format!("{:.6e}", v * f)));
+        t.push(row);
+    }
+    t
 }
 
 /// A base acceleration flag, checked against [`MAX_BASE_ACCELERATION_M_S2`].
@@ -262,7 +394,7 @@ fn read_record(a: &SimulateArgs, path: &std::path::Path) -> Result<Record, CliEr
     let wanted = a
         .record_column
         .clone()
-        .unwrap_or_else(|| format!("base_a{}_m_s2", a.channel));
+        .unwrap_or_else(|| format!("base_a{}_m_s2", a.channel.as_deref().unwrap_or("x")));
     let column = |name: &str| {
         table.column(name).map(<[f64]>::to_vec).ok_or_else(|| {
             CliError::msg(format!(
@@ -299,8 +431,7 @@ fn check_overlap(path: &std::path::Path, r: &Record, duration: f64) -> Result<()
     Ok(())
 }
 
-fn describe(a: &SimulateArgs, axis: Axis, channel: &Channel) -> String {
-    let input = axis.name();
+fn describe(a: &SimulateArgs, input: &str, channel: &Channel) -> String {
     if let Some(peak) = a.sine {
         format!(
             "{} m/s^2 ({} g) sine at {} Hz in {input}",
