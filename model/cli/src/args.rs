@@ -285,6 +285,13 @@ pub struct FrfArgs {
     /// Number of frequencies.
     #[arg(long, allow_negative_numbers = true, default_value_t = 200)]
     pub points: usize,
+    /// Add complex Gaussian noise of this RMS size relative to |H| to every value the files
+    /// get (synthetic measured data for `fit`; the summary stays the model's).
+    #[arg(long, allow_negative_numbers = true, value_name = "RATIO")]
+    pub noise: Option<f64>,
+    /// Seed of --noise.
+    #[arg(long, default_value_t = 1988, requires = "noise")]
+    pub seed: u64,
     /// Machine-readable output.
     #[command(flatten)]
     pub out: OutputArgs,

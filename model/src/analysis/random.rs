@@ -86,6 +86,25 @@ pub fn box_muller(u1: f64, u2: f64) -> (f64, f64) {
     (r * t.cos(), r * t.sin())
 }
 
+/// `clean` with complex Gaussian noise of RMS magnitude `level |h|` added to every point
+/// `h`: `h + level |h| (n1 + j n2) / sqrt(2)`, with `(n1, n2)` = [`box_muller`] of two
+/// [`SplitMix64::uniform_positive`] draws per point, in order (the stream of the shipped fit
+/// fixture). Synthetic "measured" data for a fit.
+pub fn proportional_noise(
+    clean: &[nalgebra::Complex<f64>],
+    level: f64,
+    seed: u64,
+) -> Vec<nalgebra::Complex<f64>> {
+    let mut rng = SplitMix64::new(seed);
+    clean
+        .iter()
+        .map(|h| {
+            let (n1, n2) = box_muller(rng.uniform_positive(), rng.uniform_positive());
+            *h + nalgebra::Complex::new(n1, n2) * (level * h.norm() / std::f64::consts::SQRT_2)
+        })
+        .collect()
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

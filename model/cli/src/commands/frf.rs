@@ -2,6 +2,7 @@
 //! transmissibility.
 
 use model::analysis::frf::{components, linear_grid};
+use model::analysis::random::proportional_noise;
 use model::study::{response, ResponseReport, ResponseRequest};
 use thesis::study::{
     case_response, CaseResponse, Inputs, ModelKind, Peak, StudyError, THESIS_MODAL_DAMPING_RATIO,
@@ -31,6 +32,12 @@ pub fn run(a: &FrfArgs, inp: &Inputs, run: &Run) -> Result<String, CliError> {
 }
 
 fn thesis_frf(a: &FrfArgs, inp: &Inputs, model: ModelKind) -> Result<String, CliError> {
+    if a.noise.is_some() {
+        return Err(CliError::msg(
+            "--noise applies to the catalog's models and model files (the thesis's fit fixture \
+             is shipped: model/thesis/tests/fixtures/)",
+        ));
+    }
     if !a.outputs.is_empty() {
         return Err(CliError::msg(format!(
             "--outputs applies to the catalog's models and model files; the thesis's {} model \
@@ -85,6 +92,9 @@ fn generic_frf(a: &FrfArgs, g: &Generic, run: &Run) -> Result<String, CliError> 
     );
     let show = |p: Option<model::study::Peak>, factor: f64, unit: &str| {
         p.map_or("none in the band".to_string(), |p| {
+            if p.value == 0.0 {
+                return format!("none: zero along channel {}", channel.name);
+            }
             let unit = if unit.is_empty() {
                 String::new()
             } else {
@@ -116,7 +126,23 @@ fn generic_frf(a: &FrfArgs, g: &Generic, run: &Run) -> Result<String, CliError> 
     }
     let written = a.out.csv.is_some() || a.out.json.is_some();
     if written {
-        write_files(&generic_table(m, &r), &a.out)?;
+        let mut noisy = r.clone();
+        if let Some(level) = a.noise {
+            // one stream per series, seeded from --seed and the series' index
+            let all = noisy
+                .coordinates
+                .iter_mut()
+                .chain(noisy.transmissibility.iter_mut().map(|(_, t)| t));
+            for (k, series) in all.enumerate() {
+                *series = proportional_noise(series, level, a.seed.wrapping_add(k as u64));
+            }
+            text.push_str(&format!(
+                "the files' values carry complex noise of {} times |H| (RMS), seed {}\n",
+                readable(level),
+                a.seed
+            ));
+        }
+        write_files(&generic_table(m, &noisy), &a.out)?;
     }
     text.push_str(&format!(
         "{} frequencies from {} to {} Hz{}\n",
@@ -194,6 +220,14 @@ fn check(a: &FrfArgs) -> Result<(), CliError> {
     }
     if let Some(d) = a.damping {
         damping_ratio(d)?;
+    }
+    if let Some(n) = a.noise {
+        if !(n.is_finite() && (0.0..=1.0).contains(&n)) {
+            return Err(CliError::msg(format!(
+                "--noise must be a ratio between 0 and 1 (of |H|), got {}",
+                readable(n)
+            )));
+        }
     }
     if !(2..=MAX_POINTS).contains(&a.points) {
         return Err(CliError::msg(format!(
