@@ -3,7 +3,7 @@
 //! `SMatrix<f64, N, N>` (they need a `typenum` dimension that a const parameter cannot prove),
 //! so the analyses factorize dynamic copies; the copies are small (N <= a dozen).
 
-use nalgebra::{Complex, DMatrix, DVector, SMatrix, SVector};
+use nalgebra::{Complex, DMatrix, DVector, Dyn, Matrix, RawStorage, SMatrix, SVector, U1};
 
 /// A dynamic copy of a static matrix.
 pub fn dmatrix<const R: usize, const C: usize>(m: &SMatrix<f64, R, C>) -> DMatrix<f64> {
@@ -114,6 +114,26 @@ pub fn product(a: &DMatrix<f64>, b: &DMatrix<f64>) -> DMatrix<f64> {
     c
 }
 
+/// `a . b` for dynamic vectors, summed as nalgebra sums the dot product of *fixed-size* ones.
+/// nalgebra unrolls the fixed-size dot product of 2, 3 and 4 entries, `a0 b0 + a1 b1`,
+/// `(a0 b0 + a1 b1) + a2 b2` and `(a0 b0 + a2 b2) + (a1 b1 + a3 b3)`, while a dynamic vector
+/// of those lengths is summed in order from zero (another rounding at 4 entries, and `+0`
+/// for a sum of negative zeros at 2 and 3); at every other length both run the same loop.
+/// The analyses that take a model of any size use this dot product for the reason
+/// [`product`] gives. The lengths must agree (nalgebra's `dot` panics otherwise).
+pub fn dot<S1, S2>(a: &Matrix<f64, Dyn, U1, S1>, b: &Matrix<f64, Dyn, U1, S2>) -> f64
+where
+    S1: RawStorage<f64, Dyn, U1>,
+    S2: RawStorage<f64, Dyn, U1>,
+{
+    match (a.len(), b.len()) {
+        (2, 2) => a[0] * b[0] + a[1] * b[1],
+        (3, 3) => a[0] * b[0] + a[1] * b[1] + a[2] * b[2],
+        (4, 4) => (a[0] * b[0] + a[2] * b[2]) + (a[1] * b[1] + a[3] * b[3]),
+        _ => a.dot(b),
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -128,6 +148,35 @@ mod tests {
             let fixed = a * b;
             let dynamic = product(&dmatrix(&a), &dmatrix(&b));
             assert_eq!(dynamic.as_slice(), fixed.as_slice(), "{N}");
+        }
+        check::<1>();
+        check::<2>();
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<6>();
+        check::<7>();
+        check::<8>();
+        check::<9>();
+    }
+
+    /// For every length up to 9 the dot product equals the fixed-size one bit for bit (at 4
+    /// nalgebra's own dynamic dot product sums in another order), negative zeros included.
+    #[test]
+    fn dot_is_the_fixed_size_dot_product() {
+        fn check<const N: usize>() {
+            let a = SVector::<f64, N>::from_fn(|i, _| ((i * 7 + 3) as f64).sin() / 3.0);
+            let b = SVector::<f64, N>::from_fn(|i, _| ((i * 5 + 11) as f64).cos() * 1.7);
+            let fixed = a.dot(&b);
+            let dynamic = dot(&dvector(&a), &dvector(&b));
+            assert_eq!(dynamic.to_bits(), fixed.to_bits(), "{N}");
+            let (z, w) = (
+                SVector::<f64, N>::repeat(-0.0),
+                SVector::<f64, N>::repeat(1.0),
+            );
+            let fixed = z.dot(&w);
+            let dynamic = dot(&dvector(&z), &dmatrix(&w).column(0));
+            assert_eq!(dynamic.to_bits(), fixed.to_bits(), "-0 at {N}");
         }
         check::<1>();
         check::<2>();
