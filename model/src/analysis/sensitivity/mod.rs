@@ -21,7 +21,7 @@ pub mod statics;
 pub mod total;
 
 pub use damping::{damped_sensitivity, DampedSensitivity};
-pub use elasticity::{elasticities, parameter_values};
+pub use elasticity::{elasticities, elasticities_dyn, parameter_values};
 pub use error::SensitivityError;
 pub use frequencies::{
     frequency_sensitivity, natural_frequency_sensitivities, FrequencySensitivity,
