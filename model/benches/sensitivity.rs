@@ -66,13 +66,14 @@ fn head_neck4_frequency_sensitivities(c: &mut Criterion) {
     let exact = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0)
         .expect("distinct, oscillatory modes");
     let f: Vec<f64> = exact.frequencies_hz.iter().copied().collect();
+    let exact = SMatrix::<f64, 4, P4>::from_column_slice(exact.d_frequencies_hz.as_slice());
     let fd4 = finite_differences(&p, &q0, 1e-4);
     let fd6 = finite_differences(&p, &q0, 1e-6);
     eprintln!(
         "accuracy (units of f_i / s_k): |exact - fd(1e-4)| <= {:.1e}, |exact - fd(1e-6)| <= \
          {:.1e}, |fd(1e-4) - fd(1e-6)| <= {:.1e}",
-        worst(&exact.d_frequencies_hz, &fd4, &f, &p),
-        worst(&exact.d_frequencies_hz, &fd6, &f, &p),
+        worst(&exact, &fd4, &f, &p),
+        worst(&exact, &fd6, &f, &p),
         worst(&fd4, &fd6, &f, &p),
     );
     let mut g = c.benchmark_group("head_neck4_frequency_sensitivities_16_parameters");

@@ -30,7 +30,7 @@
 use derivation::equality::SplitMix;
 use model::analysis::modal::{damped_modes, undamped_modes, Damping};
 use model::analysis::sensitivity::{
-    damped_sensitivity, elasticities, equilibrium_sensitivity, natural_frequency_sensitivities,
+    damped_sensitivity, elasticities_dyn, equilibrium_sensitivity, natural_frequency_sensitivities,
     parameter_values, response_sensitivity, transmissibility_sensitivity, SensitivityError,
 };
 use model::analysis::statics::static_equilibrium;
@@ -503,7 +503,7 @@ fn elasticities_obey_the_scaling_laws() {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
         let s = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0).unwrap();
         let values: [f64; P4] = parameter_values(&p);
-        let e = elasticities(&s.frequencies_hz, &s.d_frequencies_hz, &values).unwrap();
+        let e = elasticities_dyn(&s.frequencies_hz, &s.d_frequencies_hz, &values).unwrap();
         for i in 0..4 {
             // Mass, inertia and spring scale together (g fixed: gravity's stiffness m g L
             // scales with the masses as the springs do).

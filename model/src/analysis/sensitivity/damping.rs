@@ -75,7 +75,7 @@ pub fn damped_sensitivity<const N: usize, const C: usize, const P: usize>(
             natural_hz: std::array::from_fn(|i| f.frequencies_hz[i]),
             ratios: [ratio; N],
             d_eigenvalues,
-            d_natural_hz: f.d_frequencies_hz,
+            d_natural_hz: SMatrix::from_column_slice(f.d_frequencies_hz.as_slice()),
             d_ratios: SMatrix::zeros(),
         });
     }

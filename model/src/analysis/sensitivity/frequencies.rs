@@ -21,10 +21,12 @@
 //! equilibrium that moves with the parameters, add the effect of `dq0/dp`
 //! ([`super::statics`]) if the matrices depend on `q0` there.
 
-use nalgebra::{SMatrix, SVector};
+use nalgebra::{DMatrix, DVector, DVectorView, SVector};
 
 use super::error::SensitivityError;
-use crate::analysis::modal::{undamped_modes, Modes};
+use super::sizes;
+use crate::analysis::modal::{undamped_modes_dyn, Modes};
+use crate::dynamic::DynLinearization;
 use crate::runtime::{LinearSensitivity, Linearization};
 
 /// Two eigenvalues closer than this, relative to the larger magnitude, are treated as
@@ -34,22 +36,22 @@ use crate::runtime::{LinearSensitivity, Linearization};
 /// rounding or by which side of the crossing the point lies, not by the model.
 pub const REPEATED_EIGENVALUE_GAP: f64 = 1e-6;
 
-/// The undamped modes and the derivatives of their eigenvalues and frequencies in each of `P`
-/// parameters. Row `i` is mode `i` (ascending frequency, as
+/// The undamped modes of `n` coordinates and the derivatives of their eigenvalues and
+/// frequencies in each of `p` parameters. Row `i` is mode `i` (ascending frequency, as
 /// [`crate::analysis::modal::undamped_modes`]); column `k` is parameter `k` (declaration
 /// order).
 #[derive(Debug, Clone, PartialEq)]
-pub struct FrequencySensitivity<const N: usize, const P: usize> {
-    /// Eigenvalues `lambda_i = omega_i^2`, 1/s².
-    pub eigenvalues: SVector<f64, N>,
-    /// Natural frequencies `f_i`, Hz.
-    pub frequencies_hz: SVector<f64, N>,
-    /// Mass-normalised mode shapes, one per column.
-    pub shapes: SMatrix<f64, N, N>,
-    /// `d lambda_i / d p_k`, (1/s²) per unit of the parameter.
-    pub d_eigenvalues: SMatrix<f64, N, P>,
-    /// `d f_i / d p_k`, Hz per unit of the parameter.
-    pub d_frequencies_hz: SMatrix<f64, N, P>,
+pub struct FrequencySensitivity {
+    /// Eigenvalues `lambda_i = omega_i^2`, 1/s², `n`.
+    pub eigenvalues: DVector<f64>,
+    /// Natural frequencies `f_i`, Hz, `n`.
+    pub frequencies_hz: DVector<f64>,
+    /// Mass-normalised mode shapes, one per column, `n x n`.
+    pub shapes: DMatrix<f64>,
+    /// `d lambda_i / d p_k`, (1/s²) per unit of the parameter, `n x p`.
+    pub d_eigenvalues: DMatrix<f64>,
+    /// `d f_i / d p_k`, Hz per unit of the parameter, `n x p`.
+    pub d_frequencies_hz: DMatrix<f64>,
 }
 
 /// The first pair of consecutive (sorted) eigenvalues closer than
@@ -74,14 +76,12 @@ pub(crate) fn check_distinct(eigenvalues: &[f64]) -> Result<(), SensitivityError
     Ok(())
 }
 
-/// The undamped modes of `lin`, every one oscillatory (`lambda_i > 0`, else
-/// [`SensitivityError::NotOscillatory`]) and simple (else
+/// The undamped modes of `lin` (sizes checked by the caller), every one oscillatory
+/// (`lambda_i > 0`, else [`SensitivityError::NotOscillatory`]) and simple (else
 /// [`SensitivityError::RepeatedEigenvalue`]): the modes an eigenvalue derivative is defined
 /// for.
-pub(super) fn oscillatory_modes<const N: usize, const C: usize>(
-    lin: &Linearization<N, C>,
-) -> Result<Modes, SensitivityError> {
-    let modes = undamped_modes(&lin.m0, &lin.k0)?;
+pub(super) fn oscillatory_modes(lin: &DynLinearization) -> Result<Modes, SensitivityError> {
+    let modes = undamped_modes_dyn(&lin.m0, &lin.k0)?;
     check_distinct(&modes.eigenvalues)?;
     if let Some(mode) = modes.eigenvalues.iter().position(|&l| l <= 0.0) {
         return Err(SensitivityError::NotOscillatory {
@@ -92,27 +92,58 @@ pub(super) fn oscillatory_modes<const N: usize, const C: usize>(
     Ok(modes)
 }
 
-/// Eigenvalue and frequency derivatives from a linearization and its parameter derivatives
-/// (as returned by [`LinearSensitivity::linearize_with_sensitivities`]). Every mode must be
-/// oscillatory (`lambda_i > 0`, else [`SensitivityError::NotOscillatory`]) and every
-/// eigenvalue simple (else [`SensitivityError::RepeatedEigenvalue`]).
-pub fn frequency_sensitivity<const N: usize, const C: usize, const P: usize>(
-    lin: &Linearization<N, C>,
-    d: &[Linearization<N, C>; P],
-) -> Result<FrequencySensitivity<N, P>, SensitivityError> {
+/// `phi^T (K - lambda M) phi` without forming a matrix, summed as nalgebra sums the product
+/// `(phi^T (K - lambda M)) phi` of fixed-size matrices (so the fixed-size entry points keep
+/// their bits): each entry `t_j = sum_r phi_r (K_rj - lambda M_rj)` of the row, then
+/// `sum_j t_j phi_j`, every sum in index order from its first term. Sizes checked by the
+/// caller.
+fn quadratic_form(
+    phi: DVectorView<'_, f64>,
+    k: &DMatrix<f64>,
+    m: &DMatrix<f64>,
+    lambda: f64,
+) -> f64 {
+    let n = phi.len();
+    let mut total = 0.0;
+    for j in 0..n {
+        let mut t = 0.0;
+        for r in 0..n {
+            let term = phi[r] * (k[(r, j)] - m[(r, j)] * lambda);
+            t = if r == 0 { term } else { term + t };
+        }
+        let term = t * phi[j];
+        total = if j == 0 { term } else { term + total };
+    }
+    total
+}
+
+/// Eigenvalue and frequency derivatives from a linearization of `n` coordinates and its
+/// derivatives in `p` parameters (declaration order, as returned by
+/// [`LinearSensitivity::linearize_with_sensitivities`]):
+///
+/// ```text
+/// d lambda_i / dp_k = phi_i^T (dK0/dp_k - lambda_i dM0/dp_k) phi_i
+/// d f_i / dp_k      = (d lambda_i / dp_k) / (8 pi^2 f_i)
+/// ```
+///
+/// Every mode must be oscillatory (`lambda_i > 0`, else [`SensitivityError::NotOscillatory`])
+/// and every eigenvalue simple (else [`SensitivityError::RepeatedEigenvalue`]); matrices of
+/// other shapes than `lin.m0` and `lin.b0` imply are an error.
+pub fn frequency_sensitivity_dyn(
+    lin: &DynLinearization,
+    d: &[DynLinearization],
+) -> Result<FrequencySensitivity, SensitivityError> {
+    let (n, _) = sizes::linearizations(lin, d)?;
     let modes = oscillatory_modes(lin)?;
-    let shapes = SMatrix::<f64, N, N>::from_column_slice(modes.shapes.as_slice());
-    let eigenvalues = SVector::<f64, N>::from_column_slice(&modes.eigenvalues);
-    let frequencies_hz = SVector::<f64, N>::from_column_slice(&modes.frequencies_hz);
-    let mut d_eigenvalues = SMatrix::<f64, N, P>::zeros();
-    let mut d_frequencies_hz = SMatrix::<f64, N, P>::zeros();
+    let eigenvalues = DVector::from_column_slice(&modes.eigenvalues);
+    let frequencies_hz = DVector::from_column_slice(&modes.frequencies_hz);
+    let mut d_eigenvalues = DMatrix::zeros(n, d.len());
+    let mut d_frequencies_hz = DMatrix::zeros(n, d.len());
     let four_pi2 = 4.0 * std::f64::consts::PI * std::f64::consts::PI;
     for (k, dk) in d.iter().enumerate() {
-        for i in 0..N {
-            let phi = shapes.column(i);
+        for i in 0..n {
             let lambda = eigenvalues[i];
-            // phi^T (dK - lambda dM) phi, without forming the matrix.
-            let dl = (phi.transpose() * (dk.k0 - dk.m0 * lambda) * phi)[(0, 0)];
+            let dl = quadratic_form(modes.shapes.column(i), &dk.k0, &dk.m0, lambda);
             d_eigenvalues[(i, k)] = dl;
             d_frequencies_hz[(i, k)] = dl / (2.0 * four_pi2 * frequencies_hz[i]);
         }
@@ -120,10 +151,19 @@ pub fn frequency_sensitivity<const N: usize, const C: usize, const P: usize>(
     Ok(FrequencySensitivity {
         eigenvalues,
         frequencies_hz,
-        shapes,
+        shapes: modes.shapes,
         d_eigenvalues,
         d_frequencies_hz,
     })
+}
+
+/// [`frequency_sensitivity_dyn`] of a fixed-size linearization and its derivatives in `P`
+/// parameters.
+pub fn frequency_sensitivity<const N: usize, const C: usize, const P: usize>(
+    lin: &Linearization<N, C>,
+    d: &[Linearization<N, C>; P],
+) -> Result<FrequencySensitivity, SensitivityError> {
+    frequency_sensitivity_dyn(&DynLinearization::from(lin), &sizes::dynamic(d))
 }
 
 /// [`frequency_sensitivity`] of a model at the operating point `q0`: every natural frequency
@@ -137,7 +177,7 @@ pub fn natural_frequency_sensitivities<
 >(
     p: &M::Parameters,
     q0: &SVector<f64, N>,
-) -> Result<FrequencySensitivity<N, P>, SensitivityError>
+) -> Result<FrequencySensitivity, SensitivityError>
 where
     M: LinearSensitivity<N, C, K, P>,
 {
@@ -149,7 +189,10 @@ where
 
 #[cfg(test)]
 mod tests {
+    use super::super::fixtures::*;
     use super::*;
+    use crate::models::{HeadNeck4, HeadNeck6};
+    use nalgebra::SMatrix;
 
     /// Two masses on springs, `K = diag(k1 + k2, k2) - ...`: exact derivative of the
     /// eigenvalues of a 2-DOF chain in `k2` against central differences of the closed form.
@@ -209,5 +252,91 @@ mod tests {
             e,
             SensitivityError::NotOscillatory { mode: 0, .. }
         ));
+    }
+
+    /// The dynamic core gives the fixed-size entry points' bits on HeadNeck4 and HeadNeck6.
+    #[test]
+    fn the_dynamic_core_is_the_fixed_size_entry_point() {
+        let point = head_neck4_point();
+        let fixed = frequency_sensitivity(&point.lin, &point.d).unwrap();
+        let dy = point.dynamic();
+        let dynamic = frequency_sensitivity_dyn(&dy.lin, &dy.d).unwrap();
+        assert_eq!(bits(&dynamic), bits(&fixed));
+        assert_eq!(dynamic.d_frequencies_hz.shape(), (4, P4));
+        let (p, q0) = head_neck4();
+        let model = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0).unwrap();
+        assert_eq!(bits(&model), bits(&fixed));
+        let point = head_neck6_point();
+        let fixed = frequency_sensitivity(&point.lin, &point.d).unwrap();
+        let dy = point.dynamic();
+        let dynamic = frequency_sensitivity_dyn(&dy.lin, &dy.d).unwrap();
+        assert_eq!(bits(&dynamic), bits(&fixed));
+        assert_eq!(dynamic.d_eigenvalues.shape(), (6, P6));
+        let (p, q0) = head_neck6();
+        let model = natural_frequency_sensitivities::<HeadNeck6, 6, 3, 6, P6>(&p, &q0).unwrap();
+        assert_eq!(bits(&model), bits(&fixed));
+    }
+
+    /// Seven coordinates, a size no generated model has: every eigenvalue and frequency
+    /// derivative in every spring and mass against central differences of the eigenvalues,
+    /// relative step `1e-5`. Truncation ~`1e-10` relative, rounding ~`1e-16 lambda_max / h`
+    /// (~`1e-11` relative here); the tolerance `1e-7 (lambda / p + |d lambda|)` is far above
+    /// both and far below a wrong term.
+    #[test]
+    fn seven_masses_match_central_differences() {
+        let p = chain7_parameters();
+        let (lin, d) = chain7(&p);
+        let s = frequency_sensitivity_dyn(&lin, &d).unwrap();
+        assert_eq!(s.d_eigenvalues.shape(), (CHAIN, 2 * CHAIN));
+        let modes = |p: &[f64]| {
+            let (l, _) = chain7(p);
+            undamped_modes_dyn(&l.m0, &l.k0).unwrap()
+        };
+        for k in 0..p.len() {
+            let h = 1e-5 * p[k];
+            let (mut up, mut down) = (p.clone(), p.clone());
+            up[k] += h;
+            down[k] -= h;
+            let (a, b) = (modes(&up), modes(&down));
+            for i in 0..CHAIN {
+                let fd = (a.eigenvalues[i] - b.eigenvalues[i]) / (2.0 * h);
+                let exact = s.d_eigenvalues[(i, k)];
+                let tol = 1e-7 * (s.eigenvalues[i] / p[k] + exact.abs());
+                assert!(
+                    (exact - fd).abs() <= tol,
+                    "dlambda{i}/dp{k}: {exact} vs {fd}"
+                );
+                let fd = (a.frequencies_hz[i] - b.frequencies_hz[i]) / (2.0 * h);
+                let exact = s.d_frequencies_hz[(i, k)];
+                let tol = 1e-7 * (s.frequencies_hz[i] / p[k] + exact.abs());
+                assert!((exact - fd).abs() <= tol, "df{i}/dp{k}: {exact} vs {fd}");
+            }
+        }
+    }
+
+    /// Matrices of mismatched sizes, and no coordinates at all, are errors rather than
+    /// panics.
+    #[test]
+    fn mismatched_sizes_are_errors() {
+        let (lin, d) = chain7(&chain7_parameters());
+        let invalid = |r| matches!(r, Err(SensitivityError::Analysis(_)));
+        let mut bad = d.clone();
+        bad[3].k0 = DMatrix::zeros(6, 7);
+        assert!(invalid(frequency_sensitivity_dyn(&lin, &bad)));
+        let mut bad = d.clone();
+        bad[0].b0 = DMatrix::zeros(7, 2);
+        assert!(invalid(frequency_sensitivity_dyn(&lin, &bad)));
+        let mut bad = lin.clone();
+        bad.r0 = DVector::zeros(3);
+        assert!(invalid(frequency_sensitivity_dyn(&bad, &d)));
+        let mut bad = lin.clone();
+        bad.c0 = DMatrix::zeros(7, 6);
+        assert!(invalid(frequency_sensitivity_dyn(&bad, &d)));
+        let empty = DynLinearization::zeros(0, 1);
+        assert!(invalid(frequency_sensitivity_dyn(&empty, &[])));
+        assert!(
+            frequency_sensitivity_dyn(&lin, &[]).is_ok(),
+            "no parameters: n x 0"
+        );
     }
 }

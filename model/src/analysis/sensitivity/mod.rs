@@ -13,10 +13,13 @@
 pub mod damping;
 pub mod elasticity;
 pub mod error;
+#[cfg(test)]
+mod fixtures;
 pub mod frequencies;
 pub mod frf;
 pub mod modal_damping;
 pub mod peak;
+mod sizes;
 pub mod statics;
 pub mod total;
 
@@ -24,8 +27,8 @@ pub use damping::{damped_sensitivity, DampedSensitivity};
 pub use elasticity::{elasticities, elasticities_dyn, parameter_values};
 pub use error::SensitivityError;
 pub use frequencies::{
-    frequency_sensitivity, natural_frequency_sensitivities, FrequencySensitivity,
-    REPEATED_EIGENVALUE_GAP,
+    frequency_sensitivity, frequency_sensitivity_dyn, natural_frequency_sensitivities,
+    FrequencySensitivity, REPEATED_EIGENVALUE_GAP,
 };
 pub use frf::{
     response_sensitivity, response_sensitivity_with, transmissibility_sensitivity,

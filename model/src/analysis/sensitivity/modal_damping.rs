@@ -50,7 +50,7 @@ pub fn damping_sensitivity<const N: usize, const C: usize, const P: usize>(
             "a modal damping ratio must be finite and >= 0, got {ratio}"
         ))));
     }
-    let modes = oscillatory_modes(lin)?;
+    let modes = oscillatory_modes(&crate::dynamic::DynLinearization::from(lin))?;
     let phi = SMatrix::<f64, N, N>::from_column_slice(modes.shapes.as_slice());
     let lambda = &modes.eigenvalues;
     let omega: Vec<f64> = lambda.iter().map(|l| l.sqrt()).collect();
