@@ -7,7 +7,6 @@
 
 use nalgebra::{DMatrix, SVector};
 
-use super::sizes;
 use crate::dynamic::{DynLinearization, DynOutputLinearization};
 use crate::models::{
     HeadNeck4, HeadNeck4Parameters, HeadNeck6, HeadNeck6Parameters, HeadNeck6Required,
@@ -40,7 +39,7 @@ impl<const N: usize, const C: usize, const K: usize, const P: usize> Point<N, C,
     pub fn dynamic(&self) -> DynPoint {
         DynPoint {
             lin: DynLinearization::from(&self.lin),
-            d: sizes::dynamic(&self.d),
+            d: self.d.iter().map(DynLinearization::from).collect(),
             out: DynOutputLinearization::from(&self.out),
             d_out: self
                 .d_out

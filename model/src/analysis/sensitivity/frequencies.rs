@@ -21,10 +21,11 @@
 //! equilibrium that moves with the parameters, add the effect of `dq0/dp`
 //! ([`super::statics`]) if the matrices depend on `q0` there.
 
-use nalgebra::{DMatrix, DVector, DVectorView, SVector};
+use nalgebra::{DMatrix, DVector, SVector};
 
 use super::error::SensitivityError;
 use super::sizes;
+use crate::analysis::dense::dmatrix;
 use crate::analysis::modal::{undamped_modes_dyn, Modes};
 use crate::dynamic::DynLinearization;
 use crate::runtime::{LinearSensitivity, Linearization};
@@ -76,12 +77,15 @@ pub(crate) fn check_distinct(eigenvalues: &[f64]) -> Result<(), SensitivityError
     Ok(())
 }
 
-/// The undamped modes of `lin` (sizes checked by the caller), every one oscillatory
+/// The undamped modes of `(M0, K0)` (sizes checked by the caller), every one oscillatory
 /// (`lambda_i > 0`, else [`SensitivityError::NotOscillatory`]) and simple (else
 /// [`SensitivityError::RepeatedEigenvalue`]): the modes an eigenvalue derivative is defined
 /// for.
-pub(super) fn oscillatory_modes(lin: &DynLinearization) -> Result<Modes, SensitivityError> {
-    let modes = undamped_modes_dyn(&lin.m0, &lin.k0)?;
+pub(super) fn oscillatory_modes(
+    m0: &DMatrix<f64>,
+    k0: &DMatrix<f64>,
+) -> Result<Modes, SensitivityError> {
+    let modes = undamped_modes_dyn(m0, k0)?;
     check_distinct(&modes.eigenvalues)?;
     if let Some(mode) = modes.eigenvalues.iter().position(|&l| l <= 0.0) {
         return Err(SensitivityError::NotOscillatory {
@@ -92,29 +96,65 @@ pub(super) fn oscillatory_modes(lin: &DynLinearization) -> Result<Modes, Sensiti
     Ok(modes)
 }
 
-/// `phi^T (K - lambda M) phi` without forming a matrix, summed as nalgebra sums the product
+/// `phi^T (K - lambda M) phi` for `n` entries of `phi` and column-major `n x n` slices `k`,
+/// `m`, without forming a matrix, summed as nalgebra sums the product
 /// `(phi^T (K - lambda M)) phi` of fixed-size matrices (so the fixed-size entry points keep
 /// their bits): each entry `t_j = sum_r phi_r (K_rj - lambda M_rj)` of the row, then
-/// `sum_j t_j phi_j`, every sum in index order from its first term. Sizes checked by the
-/// caller.
-fn quadratic_form(
-    phi: DVectorView<'_, f64>,
-    k: &DMatrix<f64>,
-    m: &DMatrix<f64>,
-    lambda: f64,
-) -> f64 {
-    let n = phi.len();
+/// `sum_j t_j phi_j`, every sum in index order from its first term. Inlined, so that `n` is
+/// a constant in the fixed-size entry point and its loops unroll as the fixed-size product's
+/// did.
+#[inline(always)]
+fn quadratic_form(n: usize, phi: &[f64], k: &[f64], m: &[f64], lambda: f64) -> f64 {
+    let phi = &phi[..n];
     let mut total = 0.0;
-    for j in 0..n {
-        let mut t = 0.0;
-        for r in 0..n {
-            let term = phi[r] * (k[(r, j)] - m[(r, j)] * lambda);
-            t = if r == 0 { term } else { term + t };
-        }
-        let term = t * phi[j];
+    for (j, (kj, mj)) in k.chunks_exact(n).zip(m.chunks_exact(n)).enumerate() {
+        let mut terms = phi
+            .iter()
+            .zip(kj.iter().zip(mj))
+            .map(|(p, (k, m))| p * (k - m * lambda));
+        let first = terms.next().unwrap_or(0.0);
+        let term = terms.fold(first, |t, x| x + t) * phi[j];
         total = if j == 0 { term } else { term + total };
     }
     total
+}
+
+/// The eigenvalue and frequency derivatives of `modes` (of `n >= 1` coordinates) in each
+/// parameter whose `(dK0/dp, dM0/dp)` (column-major `n x n` slices, sizes checked by the
+/// caller) `d` yields: the arithmetic of both entry points, on the slices of either kind of
+/// matrix, so that the fixed-size one copies no derivative.
+#[inline(always)]
+fn differentiate<'a>(
+    modes: Modes,
+    n: usize,
+    d: impl ExactSizeIterator<Item = (&'a [f64], &'a [f64])>,
+) -> FrequencySensitivity {
+    let Modes {
+        eigenvalues,
+        frequencies_hz,
+        shapes,
+    } = modes;
+    let (eigenvalues, frequencies_hz) = (
+        DVector::from_vec(eigenvalues),
+        DVector::from_vec(frequencies_hz),
+    );
+    let mut d_eigenvalues = DMatrix::zeros(n, d.len());
+    let mut d_frequencies_hz = DMatrix::zeros(n, d.len());
+    let four_pi2 = 4.0 * std::f64::consts::PI * std::f64::consts::PI;
+    for (k, (dk0, dm0)) in d.enumerate() {
+        for (i, phi) in shapes.as_slice().chunks_exact(n).enumerate() {
+            let dl = quadratic_form(n, phi, dk0, dm0, eigenvalues[i]);
+            d_eigenvalues[(i, k)] = dl;
+            d_frequencies_hz[(i, k)] = dl / (2.0 * four_pi2 * frequencies_hz[i]);
+        }
+    }
+    FrequencySensitivity {
+        eigenvalues,
+        frequencies_hz,
+        shapes,
+        d_eigenvalues,
+        d_frequencies_hz,
+    }
 }
 
 /// Eigenvalue and frequency derivatives from a linearization of `n` coordinates and its
@@ -134,36 +174,32 @@ pub fn frequency_sensitivity_dyn(
     d: &[DynLinearization],
 ) -> Result<FrequencySensitivity, SensitivityError> {
     let (n, _) = sizes::linearizations(lin, d)?;
-    let modes = oscillatory_modes(lin)?;
-    let eigenvalues = DVector::from_column_slice(&modes.eigenvalues);
-    let frequencies_hz = DVector::from_column_slice(&modes.frequencies_hz);
-    let mut d_eigenvalues = DMatrix::zeros(n, d.len());
-    let mut d_frequencies_hz = DMatrix::zeros(n, d.len());
-    let four_pi2 = 4.0 * std::f64::consts::PI * std::f64::consts::PI;
-    for (k, dk) in d.iter().enumerate() {
-        for i in 0..n {
-            let lambda = eigenvalues[i];
-            let dl = quadratic_form(modes.shapes.column(i), &dk.k0, &dk.m0, lambda);
-            d_eigenvalues[(i, k)] = dl;
-            d_frequencies_hz[(i, k)] = dl / (2.0 * four_pi2 * frequencies_hz[i]);
-        }
-    }
-    Ok(FrequencySensitivity {
-        eigenvalues,
-        frequencies_hz,
-        shapes: modes.shapes,
-        d_eigenvalues,
-        d_frequencies_hz,
-    })
+    let modes = oscillatory_modes(&lin.m0, &lin.k0)?;
+    Ok(differentiate(
+        modes,
+        n,
+        d.iter().map(|x| (x.k0.as_slice(), x.m0.as_slice())),
+    ))
 }
 
 /// [`frequency_sensitivity_dyn`] of a fixed-size linearization and its derivatives in `P`
-/// parameters.
+/// parameters. Only `M0` and `K0` are copied, for the eigensolver; the derivatives are read
+/// in place, since copying all `5 (P + 1)` matrices into a [`DynLinearization`] each would
+/// cost more than the formula itself.
 pub fn frequency_sensitivity<const N: usize, const C: usize, const P: usize>(
     lin: &Linearization<N, C>,
     d: &[Linearization<N, C>; P],
 ) -> Result<FrequencySensitivity, SensitivityError> {
-    frequency_sensitivity_dyn(&DynLinearization::from(lin), &sizes::dynamic(d))
+    if N == 0 {
+        // No coordinates: the dynamic core's error (nothing to differentiate).
+        return frequency_sensitivity_dyn(&DynLinearization::from(lin), &[]);
+    }
+    let modes = oscillatory_modes(&dmatrix(&lin.m0), &dmatrix(&lin.k0))?;
+    Ok(differentiate(
+        modes,
+        N,
+        d.iter().map(|x| (x.k0.as_slice(), x.m0.as_slice())),
+    ))
 }
 
 /// [`frequency_sensitivity`] of a model at the operating point `q0`: every natural frequency

@@ -50,7 +50,10 @@ pub fn damping_sensitivity<const N: usize, const C: usize, const P: usize>(
             "a modal damping ratio must be finite and >= 0, got {ratio}"
         ))));
     }
-    let modes = oscillatory_modes(&crate::dynamic::DynLinearization::from(lin))?;
+    let modes = oscillatory_modes(
+        &crate::analysis::dense::dmatrix(&lin.m0),
+        &crate::analysis::dense::dmatrix(&lin.k0),
+    )?;
     let phi = SMatrix::<f64, N, N>::from_column_slice(modes.shapes.as_slice());
     let lambda = &modes.eigenvalues;
     let omega: Vec<f64> = lambda.iter().map(|l| l.sqrt()).collect();

@@ -13,21 +13,28 @@ pub(crate) fn mismatch(what: String) -> SensitivityError {
     SensitivityError::Analysis(AnalysisError::Invalid(what))
 }
 
-/// Whether `m` is `rows x cols`, as an error naming it otherwise.
+/// `Ok` if `m` is `rows x cols`, else an error naming it `what` (built only then: the checks
+/// run on every call of an analysis, inside fits).
 pub(crate) fn shape(
     m: &DMatrix<f64>,
     (rows, cols): (usize, usize),
-    what: &str,
+    what: impl FnOnce() -> String,
 ) -> Result<(), SensitivityError> {
     if m.shape() == (rows, cols) {
         Ok(())
     } else {
         Err(mismatch(format!(
-            "{what} is {}x{}, expected {rows}x{cols}",
+            "{} is {}x{}, expected {rows}x{cols}",
+            what(),
             m.nrows(),
             m.ncols()
         )))
     }
+}
+
+/// Which linearization a message is about: `lin` itself or its derivative in a parameter.
+fn of(k: Option<usize>) -> String {
+    k.map_or(String::new(), |k| format!("'s derivative in parameter {k}"))
 }
 
 /// The sizes `(n, c)` of `lin`, every matrix of it and of every derivative in `d` of the
@@ -42,29 +49,23 @@ pub(crate) fn linearizations(
             "a linearization with no coordinates has nothing to differentiate".into(),
         ));
     }
-    let check = |l: &DynLinearization, of: &str| -> Result<(), SensitivityError> {
-        shape(&l.m0, (n, n), &format!("M0{of}"))?;
-        shape(&l.c0, (n, n), &format!("C0{of}"))?;
-        shape(&l.k0, (n, n), &format!("K0{of}"))?;
-        shape(&l.b0, (n, c), &format!("B0{of}"))?;
+    let check = |l: &DynLinearization, k: Option<usize>| -> Result<(), SensitivityError> {
+        shape(&l.m0, (n, n), || format!("M0{}", of(k)))?;
+        shape(&l.c0, (n, n), || format!("C0{}", of(k)))?;
+        shape(&l.k0, (n, n), || format!("K0{}", of(k)))?;
+        shape(&l.b0, (n, c), || format!("B0{}", of(k)))?;
         if l.r0.len() != n {
             return Err(mismatch(format!(
-                "r0{of} has {} entries, expected {n}",
+                "r0{} has {} entries, expected {n}",
+                of(k),
                 l.r0.len()
             )));
         }
         Ok(())
     };
-    check(lin, "")?;
+    check(lin, None)?;
     for (k, dk) in d.iter().enumerate() {
-        check(dk, &format!("'s derivative in parameter {k}"))?;
+        check(dk, Some(k))?;
     }
     Ok((n, c))
-}
-
-/// Dynamic copies of fixed-size linearizations (exact).
-pub(crate) fn dynamic<const N: usize, const C: usize>(
-    d: &[crate::Linearization<N, C>],
-) -> Vec<DynLinearization> {
-    d.iter().map(DynLinearization::from).collect()
 }
