@@ -393,12 +393,12 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         M::linearize_outputs(p, q0),
         "the same output linearization"
     );
-    let (t, d_t) = transmissibility_sensitivity(&s, &out, &d_out);
+    let (t, d_t) = transmissibility_sensitivity(&s, &out, &d_out).unwrap();
     let t_of = |p: &M::Parameters| {
         let (l, d) = M::linearize_with_sensitivities(p, q0);
         let r = response_sensitivity(&l, &d, damping, frequency_hz).unwrap();
         let (o, d_o) = M::linearize_outputs_with_sensitivities(p, q0);
-        transmissibility_sensitivity(&r, &o, &d_o).0
+        transmissibility_sensitivity(&r, &o, &d_o).unwrap().0
     };
     let tmax = t.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     for k in 0..P {
@@ -406,7 +406,7 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         let step = 1e-5 * sk;
         let fd =
             (h_of(&moved(p, k, step)) - h_of(&moved(p, k, -step))) / Complex::new(2.0 * step, 0.0);
-        let exact = s.d_h[k];
+        let exact = &s.d_h[k];
         let dmax = exact.iter().fold(0.0f64, |m, z| m.max(z.norm()));
         let err = (exact - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
         assert!(
@@ -418,7 +418,7 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         let fd =
             (t_of(&moved(p, k, step)) - t_of(&moved(p, k, -step))) / Complex::new(2.0 * step, 0.0);
         let dmax = d_t[k].iter().fold(0.0f64, |m, z| m.max(z.norm()));
-        let err = (d_t[k] - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
+        let err = (&d_t[k] - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
         assert!(
             err <= 1e-6 * (tmax / sk + dmax),
             "{}: dT/d{} at {frequency_hz} Hz: error {err:e}, |dT| {dmax:e}",

@@ -493,7 +493,7 @@ where
     if let Some(hz) = r.at_hz {
         let (c, dc) = damping_sensitivity(&lin, &d, damping).map_err(sens_error)?;
         let resp = response_sensitivity_with(&lin, &d, &c, &dc, hz).map_err(sens_error)?;
-        let (t, d_t) = transmissibility_sensitivity(&resp, &out, &d_out);
+        let (t, d_t) = transmissibility_sensitivity(&resp, &out, &d_out).map_err(sens_error)?;
         let magnitude = |z: nalgebra::Complex<f64>, dz: nalgebra::Complex<f64>| {
             (z.norm(), (z.conj() * dz).re / z.norm())
         };

@@ -31,8 +31,9 @@ pub use frequencies::{
     FrequencySensitivity, REPEATED_EIGENVALUE_GAP,
 };
 pub use frf::{
-    response_sensitivity, response_sensitivity_with, transmissibility_sensitivity,
-    ResponseSensitivity,
+    response_sensitivity, response_sensitivity_dyn, response_sensitivity_with,
+    response_sensitivity_with_dyn, transmissibility_sensitivity, transmissibility_sensitivity_dyn,
+    ResponseSensitivity, TransmissibilitySensitivity,
 };
 pub use modal_damping::damping_sensitivity;
 pub use peak::{

@@ -29,7 +29,7 @@ use nalgebra::SMatrix;
 
 use super::error::SensitivityError;
 use super::frequencies::oscillatory_modes;
-use super::frf::damping_and_derivatives;
+use super::frf::damping_and_derivatives_dyn;
 use crate::analysis::modal::Damping;
 use crate::analysis::AnalysisError;
 use crate::runtime::Linearization;
@@ -43,7 +43,17 @@ pub fn damping_sensitivity<const N: usize, const C: usize, const P: usize>(
     damping: Damping,
 ) -> Result<(SMatrix<f64, N, N>, [SMatrix<f64, N, N>; P]), SensitivityError> {
     let Damping::Modal { ratio } = damping else {
-        return damping_and_derivatives(lin, d, damping);
+        let (c, dc) = damping_and_derivatives_dyn(
+            &crate::dynamic::DynLinearization::from(lin),
+            &d.iter()
+                .map(crate::dynamic::DynLinearization::from)
+                .collect::<Vec<_>>(),
+            damping,
+        )?;
+        return Ok((
+            SMatrix::from_column_slice(c.as_slice()),
+            std::array::from_fn(|k| SMatrix::from_column_slice(dc[k].as_slice())),
+        ));
     };
     if !(ratio.is_finite() && ratio >= 0.0) {
         return Err(SensitivityError::Analysis(AnalysisError::Invalid(format!(

@@ -229,7 +229,7 @@ pub fn transmissibility_peak_sensitivity<
     let f_star = maxima[0].0;
     let d_mag = |f: f64| -> Result<(f64, [f64; P]), SensitivityError> {
         let r = response_sensitivity_with(lin, d, &c, &dc, f)?;
-        let (t, d_t) = transmissibility_sensitivity(&r, out, d_out);
+        let (t, d_t) = transmissibility_sensitivity(&r, out, d_out)?;
         let z = t[(output, channel)];
         Ok((
             z.norm(),

@@ -6,7 +6,7 @@ use nalgebra::DMatrix;
 
 use super::error::SensitivityError;
 use crate::analysis::AnalysisError;
-use crate::dynamic::DynLinearization;
+use crate::dynamic::{DynLinearization, DynOutputLinearization};
 
 /// An error naming a size mismatch.
 pub(crate) fn mismatch(what: String) -> SensitivityError {
@@ -68,4 +68,59 @@ pub(crate) fn linearizations(
         check(dk, Some(k))?;
     }
     Ok((n, c))
+}
+
+/// The number of outputs `k` of `out`, every matrix of it and of every derivative in `d_out`
+/// of the shape `n` coordinates and `c` channels imply; `d_out` must have `p` entries.
+pub(crate) fn outputs(
+    out: &DynOutputLinearization,
+    d_out: &[DynOutputLinearization],
+    (n, c, p): (usize, usize, usize),
+) -> Result<usize, SensitivityError> {
+    let k = out.outputs();
+    if d_out.len() != p {
+        return Err(mismatch(format!(
+            "{} output derivatives for {p} parameters",
+            d_out.len()
+        )));
+    }
+    let check = |o: &DynOutputLinearization, q: Option<usize>| -> Result<(), SensitivityError> {
+        let of = || {
+            q.map_or(String::new(), |q| {
+                format!(" of the derivative in parameter {q}")
+            })
+        };
+        if o.value0.len() != k {
+            return Err(mismatch(format!(
+                "the output values{} have {} entries, expected {k}",
+                of(),
+                o.value0.len()
+            )));
+        }
+        shape(&o.p_q, (k, n), || format!("P_q{}", of()))?;
+        shape(&o.p_base, (k, c), || format!("P_base{}", of()))?;
+        shape(&o.a_qdd, (k, n), || format!("A_qdd{}", of()))?;
+        shape(&o.a_qd, (k, n), || format!("A_qd{}", of()))?;
+        shape(&o.a_q, (k, n), || format!("A_q{}", of()))?;
+        shape(&o.a_base, (k, c), || format!("A_base{}", of()))
+    };
+    check(out, None)?;
+    for (q, dq) in d_out.iter().enumerate() {
+        check(dq, Some(q))?;
+    }
+    Ok(k)
+}
+
+/// Dynamic copies of fixed-size linearizations (exact).
+pub(crate) fn dynamic<const N: usize, const C: usize>(
+    d: &[crate::Linearization<N, C>],
+) -> Vec<DynLinearization> {
+    d.iter().map(DynLinearization::from).collect()
+}
+
+/// Dynamic copies of fixed-size output linearizations (exact).
+pub(crate) fn dynamic_outputs<const N: usize, const C: usize, const K: usize>(
+    d: &[crate::OutputLinearization<N, C, K>],
+) -> Vec<DynOutputLinearization> {
+    d.iter().map(DynOutputLinearization::from).collect()
 }
