@@ -31,11 +31,12 @@ use nalgebra::SVector;
 
 use model::analysis::modal::Damping;
 use model::analysis::sensitivity::{
-    damped_sensitivity, damping_sensitivity, frequency_sensitivity, response_sensitivity_with,
+    damped_sensitivity, damping_sensitivity, frequency_sensitivity, response_sensitivity_with_dyn,
     total_sensitivity, transmissibility_peak_sensitivity, transmissibility_sensitivity, PeakChoice,
 };
 use model::analysis::stability::stability;
 use model::analysis::statics::static_equilibrium;
+use model::dynamic::DynLinearization;
 use model::runtime::{LinearSensitivity, Linearization, OutputLinearization};
 use model::ParameterSet;
 use thesis::study::{Axis, CaseModel, Inputs, ModelKind, ModelVisitor};
@@ -492,7 +493,10 @@ where
     }
     if let Some(hz) = r.at_hz {
         let (c, dc) = damping_sensitivity(&lin, &d, damping).map_err(sens_error)?;
-        let resp = response_sensitivity_with(&lin, &d, &c, &dc, hz).map_err(sens_error)?;
+        let dynamic: Vec<DynLinearization> = d.iter().map(DynLinearization::from).collect();
+        let resp =
+            response_sensitivity_with_dyn(&DynLinearization::from(&lin), &dynamic, &c, &dc, hz)
+                .map_err(sens_error)?;
         let (t, d_t) = transmissibility_sensitivity(&resp, &out, &d_out).map_err(sens_error)?;
         let magnitude = |z: nalgebra::Complex<f64>, dz: nalgebra::Complex<f64>| {
             (z.norm(), (z.conj() * dz).re / z.norm())

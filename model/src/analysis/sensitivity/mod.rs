@@ -35,7 +35,7 @@ pub use frf::{
     response_sensitivity_with_dyn, transmissibility_sensitivity, transmissibility_sensitivity_dyn,
     ResponseSensitivity, TransmissibilitySensitivity,
 };
-pub use modal_damping::damping_sensitivity;
+pub use modal_damping::{damping_sensitivity, damping_sensitivity_dyn};
 pub use peak::{
     transmissibility_peak_sensitivity, PeakChoice, PeakSensitivity, PEAK_FREQUENCY_STEP,
 };

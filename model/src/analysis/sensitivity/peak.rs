@@ -166,6 +166,9 @@ pub fn transmissibility_peak_sensitivity<
         )));
     }
     let (c, dc) = damping_sensitivity(lin, d, damping)?;
+    let c = SMatrix::<f64, N, N>::from_column_slice(c.as_slice());
+    let dc: [SMatrix<f64, N, N>; P] =
+        std::array::from_fn(|k| SMatrix::from_column_slice(dc[k].as_slice()));
     let at = |f: f64| value_and_slope(lin, &c, out, (output, channel), f);
     let grid: Vec<f64> = (0..points)
         .map(|i| band.0 + (band.1 - band.0) * i as f64 / (points - 1) as f64)
