@@ -37,7 +37,8 @@ pub use frf::{
 };
 pub use modal_damping::{damping_sensitivity, damping_sensitivity_dyn};
 pub use peak::{
-    transmissibility_peak_sensitivity, PeakChoice, PeakSensitivity, PEAK_FREQUENCY_STEP,
+    transmissibility_peak_sensitivity, transmissibility_peak_sensitivity_dyn, PeakChoice,
+    PeakSensitivity, PEAK_FREQUENCY_STEP,
 };
 pub use statics::equilibrium_sensitivity;
 pub use total::{total_sensitivity, TotalSensitivity, COORDINATE_STEP};

@@ -27,31 +27,33 @@
 //! damping ratio `zeta`, so their truncation error is ~`(1e-5 / zeta)^2` relative (3e-9 at
 //! `zeta = 0.19`) and their rounding ~`1e-16 / 1e-5`; `d f*/dp` inherits that accuracy.
 
-use nalgebra::{Complex, DMatrix, SMatrix};
+use nalgebra::{Complex, DMatrix};
 
 use super::error::SensitivityError;
-use super::frf::{response_sensitivity_with, transmissibility_sensitivity};
-use super::modal_damping::damping_sensitivity;
+use super::frf::{response_sensitivity_with_dyn, transmissibility_sensitivity_dyn};
+use super::modal_damping::damping_sensitivity_dyn;
+use super::sizes;
 use crate::analysis::modal::Damping;
 use crate::analysis::AnalysisError;
+use crate::dynamic::{DynLinearization, DynOutputLinearization};
 use crate::runtime::{Linearization, OutputLinearization};
 
 /// The relative frequency step of the central differences in `f` (see the module
 /// documentation).
 pub const PEAK_FREQUENCY_STEP: f64 = 1e-5;
 
-/// A transmissibility peak and its sensitivities in each of `P` parameters.
+/// A transmissibility peak and its sensitivities in each of `p` parameters.
 #[derive(Debug, Clone, PartialEq)]
-pub struct PeakSensitivity<const P: usize> {
+pub struct PeakSensitivity {
     /// The peak's frequency `f*`, Hz.
     pub frequency_hz: f64,
     /// The peak magnitude `|T(f*)|` (dimensionless for an acceleration ratio).
     pub magnitude: f64,
     /// `d|T(f*)|/dp_k` (envelope theorem: the partial at fixed `f*`), per unit of the
-    /// parameter.
-    pub d_magnitude: [f64; P],
-    /// `d f*/dp_k`, Hz per unit of the parameter.
-    pub d_frequency_hz: [f64; P],
+    /// parameter, `p` entries.
+    pub d_magnitude: Vec<f64>,
+    /// `d f*/dp_k`, Hz per unit of the parameter, `p` entries.
+    pub d_frequency_hz: Vec<f64>,
     /// `d|T|/df` at the located `f*`, 1/Hz: zero up to the bisection's bracket, the premise
     /// of the envelope theorem.
     pub slope_at_peak: f64,
@@ -73,24 +75,25 @@ pub enum PeakChoice {
     Nearest(f64),
 }
 
-/// `T_oc` and `dT_oc/df` at `f` for damping matrix `c`.
-fn value_and_slope<const N: usize, const C: usize, const K: usize>(
-    lin: &Linearization<N, C>,
-    c: &SMatrix<f64, N, N>,
-    out: &OutputLinearization<N, C, K>,
+/// `T_oc` and `dT_oc/df` at `f` for damping matrix `c` (sizes checked by the caller).
+fn value_and_slope(
+    lin: &DynLinearization,
+    c: &DMatrix<f64>,
+    out: &DynOutputLinearization,
     (o, ch): (usize, usize),
     frequency_hz: f64,
 ) -> Result<(Complex<f64>, Complex<f64>), SensitivityError> {
+    let n = lin.dof();
     let two_pi = 2.0 * std::f64::consts::PI;
     let w = two_pi * frequency_hz;
     let j = Complex::new(0.0, 1.0);
-    let a = DMatrix::<Complex<f64>>::from_fn(N, N, |r, s| {
+    let a = DMatrix::<Complex<f64>>::from_fn(n, n, |r, s| {
         Complex::new(lin.k0[(r, s)] - w * w * lin.m0[(r, s)], w * c[(r, s)])
     });
-    let da = DMatrix::<Complex<f64>>::from_fn(N, N, |r, s| {
+    let da = DMatrix::<Complex<f64>>::from_fn(n, n, |r, s| {
         Complex::new(-2.0 * w * lin.m0[(r, s)], 0.0) + j * c[(r, s)]
     });
-    let b = DMatrix::<Complex<f64>>::from_fn(N, 1, |r, _| (-lin.b0[(r, ch)]).into());
+    let b = DMatrix::<Complex<f64>>::from_fn(n, 1, |r, _| (-lin.b0[(r, ch)]).into());
     let singular = || {
         SensitivityError::Analysis(AnalysisError::Invalid(format!(
             "the dynamic stiffness is singular at {frequency_hz} Hz (an undamped resonance)"
@@ -103,7 +106,7 @@ fn value_and_slope<const N: usize, const C: usize, const K: usize>(
         Complex::new(out.a_base[(o, ch)], 0.0),
         Complex::new(0.0, 0.0),
     );
-    for r in 0..N {
+    for r in 0..n {
         let g = Complex::new(
             out.a_q[(o, r)] - w * w * out.a_qdd[(o, r)],
             w * out.a_qd[(o, r)],
@@ -129,29 +132,35 @@ fn magnitude_slope(t: Complex<f64>, dt: Complex<f64>) -> f64 {
 /// documentation).
 /// `output` and `channel` index the rows and columns of the transmissibility
 /// ([`crate::analysis::frf::FrequencyResponse::transmissibility`]); `d` and `d_out` are the
-/// derivatives of `lin` and `out` (partial, or total ones from [`super::total`]).
+/// derivatives of `lin` and `out` in `p` parameters (partial, or total ones from
+/// [`super::total`]). The peak's sensitivities are the envelope theorem's and the implicit
+/// function theorem's,
+///
+/// ```text
+/// d|T(f*)|/dp_k = Re(conj(T) dT/dp_k) / |T|  at fixed f*,
+/// d f*/dp_k     = -(d^2|T|/df dp_k) / (d^2|T|/df^2)
+/// ```
 ///
 /// # Errors
-/// A bad band or index, a maximum on the band's edge (no stationary point, so the envelope
-/// theorem does not apply: widen the band), and the errors of [`damping_sensitivity`].
-pub fn transmissibility_peak_sensitivity<
-    const N: usize,
-    const C: usize,
-    const K: usize,
-    const P: usize,
->(
-    lin: &Linearization<N, C>,
-    d: &[Linearization<N, C>; P],
-    out: &OutputLinearization<N, C, K>,
-    d_out: &[OutputLinearization<N, C, K>; P],
+/// A bad band or index, sizes that do not agree, a maximum on the band's edge (no stationary
+/// point, so the envelope theorem does not apply: widen the band), and the errors of
+/// [`damping_sensitivity_dyn`].
+pub fn transmissibility_peak_sensitivity_dyn(
+    lin: &DynLinearization,
+    d: &[DynLinearization],
+    out: &DynOutputLinearization,
+    d_out: &[DynOutputLinearization],
     damping: Damping,
     (output, channel): (usize, usize),
     (band, points, choice): ((f64, f64), usize, PeakChoice),
-) -> Result<PeakSensitivity<P>, SensitivityError> {
+) -> Result<PeakSensitivity, SensitivityError> {
+    let (n, channels) = sizes::linearizations(lin, d)?;
+    let outputs = sizes::outputs(out, d_out, (n, channels, d.len()))?;
     let invalid = |m: String| SensitivityError::Analysis(AnalysisError::Invalid(m));
-    if output >= K || channel >= C {
+    if output >= outputs || channel >= channels {
         return Err(invalid(format!(
-            "output {output} / channel {channel} out of range ({K} outputs, {C} channels)"
+            "output {output} / channel {channel} out of range ({outputs} outputs, {channels} \
+             channels)"
         )));
     }
     if !(band.0.is_finite() && band.1.is_finite() && band.0 > 0.0 && band.1 > band.0) {
@@ -165,10 +174,7 @@ pub fn transmissibility_peak_sensitivity<
             "a peak search needs at least 3 frequencies, got {points}"
         )));
     }
-    let (c, dc) = damping_sensitivity(lin, d, damping)?;
-    let c = SMatrix::<f64, N, N>::from_column_slice(c.as_slice());
-    let dc: [SMatrix<f64, N, N>; P] =
-        std::array::from_fn(|k| SMatrix::from_column_slice(dc[k].as_slice()));
+    let (c, dc) = damping_sensitivity_dyn(lin, d, damping)?;
     let at = |f: f64| value_and_slope(lin, &c, out, (output, channel), f);
     let grid: Vec<f64> = (0..points)
         .map(|i| band.0 + (band.1 - band.0) * i as f64 / (points - 1) as f64)
@@ -230,20 +236,26 @@ pub fn transmissibility_peak_sensitivity<
     maxima.sort_by(|a, b| key(a).total_cmp(&key(b)));
     let runner_up = maxima.get(1).copied();
     let f_star = maxima[0].0;
-    let d_mag = |f: f64| -> Result<(f64, [f64; P]), SensitivityError> {
-        let r = response_sensitivity_with(lin, d, &c, &dc, f)?;
-        let (t, d_t) = transmissibility_sensitivity(&r, out, d_out)?;
+    let d_mag = |f: f64| -> Result<(f64, Vec<f64>), SensitivityError> {
+        let r = response_sensitivity_with_dyn(lin, d, &c, &dc, f)?;
+        let (t, d_t) = transmissibility_sensitivity_dyn(&r, out, d_out)?;
         let z = t[(output, channel)];
         Ok((
             z.norm(),
-            std::array::from_fn(|q| (z.conj() * d_t[q][(output, channel)]).re / z.norm()),
+            d_t.iter()
+                .map(|dt| (z.conj() * dt[(output, channel)]).re / z.norm())
+                .collect(),
         ))
     };
     let (magnitude, d_magnitude) = d_mag(f_star)?;
     let h = PEAK_FREQUENCY_STEP * f_star;
     let curvature = (slope(f_star + h)? - slope(f_star - h)?) / (2.0 * h);
     let (up, down) = (d_mag(f_star + h)?.1, d_mag(f_star - h)?.1);
-    let d_frequency_hz = std::array::from_fn(|q| -((up[q] - down[q]) / (2.0 * h)) / curvature);
+    let d_frequency_hz = up
+        .iter()
+        .zip(&down)
+        .map(|(u, w)| -((u - w) / (2.0 * h)) / curvature)
+        .collect();
     Ok(PeakSensitivity {
         runner_up,
         frequency_hz: f_star,
@@ -255,18 +267,42 @@ pub fn transmissibility_peak_sensitivity<
     })
 }
 
+/// [`transmissibility_peak_sensitivity_dyn`] of a fixed-size linearization and output
+/// linearization with their derivatives in `P` parameters.
+pub fn transmissibility_peak_sensitivity<
+    const N: usize,
+    const C: usize,
+    const K: usize,
+    const P: usize,
+>(
+    lin: &Linearization<N, C>,
+    d: &[Linearization<N, C>; P],
+    out: &OutputLinearization<N, C, K>,
+    d_out: &[OutputLinearization<N, C, K>; P],
+    damping: Damping,
+    io: (usize, usize),
+    search: ((f64, f64), usize, PeakChoice),
+) -> Result<PeakSensitivity, SensitivityError> {
+    transmissibility_peak_sensitivity_dyn(
+        &DynLinearization::from(lin),
+        &sizes::dynamic(d),
+        &DynOutputLinearization::from(out),
+        &sizes::dynamic_outputs(d_out),
+        damping,
+        io,
+        search,
+    )
+}
+
 #[cfg(test)]
 mod tests {
+    use super::super::fixtures::*;
     use super::*;
     use crate::models::{HeadNeck4, HeadNeck4Parameters};
     use crate::ParameterSet;
     use nalgebra::Vector4;
 
-    fn peak_of(
-        p: &HeadNeck4Parameters,
-        q0: &Vector4<f64>,
-        damping: Damping,
-    ) -> PeakSensitivity<{ HeadNeck4::PARAMETER_COUNT }> {
+    fn peak_of(p: &HeadNeck4Parameters, q0: &Vector4<f64>, damping: Damping) -> PeakSensitivity {
         let (lin, d) = HeadNeck4::linearize_with_sensitivities(p, q0);
         let (out, d_out) = HeadNeck4::linearize_outputs_with_sensitivities(p, q0);
         let io = (HeadNeck4::OUTPUT_HEAD_X, HeadNeck4::CHANNEL_X);
@@ -366,5 +402,75 @@ mod tests {
             ((0.2, 25.0), 50, PeakChoice::Largest)
         )
         .is_err());
+    }
+
+    /// The dynamic core gives the fixed-size entry point's bits on HeadNeck4 and HeadNeck6
+    /// (head fore-aft per base fore-aft), under modal and Rayleigh damping, for both choices
+    /// of the peak.
+    #[test]
+    fn the_dynamic_core_is_the_fixed_size_entry_point() {
+        fn check<const N: usize, const C: usize, const K: usize, const P: usize>(
+            point: &Point<N, C, K, P>,
+            io: (usize, usize),
+        ) {
+            let dy = point.dynamic();
+            let rayleigh = Damping::Rayleigh {
+                alpha: 0.8,
+                beta: 0.004,
+            };
+            for damping in [Damping::Modal { ratio: 0.19 }, rayleigh] {
+                for choice in [PeakChoice::Largest, PeakChoice::Nearest(2.0)] {
+                    let search = ((0.2, 25.0), 120, choice);
+                    let fixed = transmissibility_peak_sensitivity(
+                        &point.lin,
+                        &point.d,
+                        &point.out,
+                        &point.d_out,
+                        damping,
+                        io,
+                        search,
+                    )
+                    .unwrap();
+                    let dynamic = transmissibility_peak_sensitivity_dyn(
+                        &dy.lin, &dy.d, &dy.out, &dy.d_out, damping, io, search,
+                    )
+                    .unwrap();
+                    assert_eq!(bits(&dynamic), bits(&fixed), "{damping:?} {choice:?}");
+                    assert_eq!(fixed.d_magnitude.len(), P);
+                }
+            }
+        }
+        check(
+            &head_neck4_point(),
+            (HeadNeck4::OUTPUT_HEAD_X, HeadNeck4::CHANNEL_X),
+        );
+        check(
+            &head_neck6_point(),
+            (
+                crate::models::HeadNeck6::OUTPUT_HEAD_X,
+                crate::models::HeadNeck6::CHANNEL_X,
+            ),
+        );
+    }
+
+    /// Sizes that do not agree, and an output or channel the dynamic model does not have,
+    /// are errors, never panics.
+    #[test]
+    fn mismatched_sizes_are_errors() {
+        let (lin, d) = chain7(&chain7_parameters());
+        let (out, d_out) = chain7_outputs();
+        let modal = Damping::Modal { ratio: 0.19 };
+        let search = ((0.05, 20.0), 400, PeakChoice::Largest);
+        let run = |d: &[DynLinearization], d_out: &[DynOutputLinearization], io| {
+            transmissibility_peak_sensitivity_dyn(&lin, d, &out, d_out, modal, io, search)
+        };
+        assert!(run(&d, &d_out, (0, 0)).is_ok());
+        assert!(run(&d, &d_out, (CHAIN, 0)).is_err());
+        assert!(run(&d, &d_out, (0, 1)).is_err());
+        assert!(run(&d, &d_out[1..], (0, 0)).is_err());
+        assert!(run(&d[1..], &d_out, (0, 0)).is_err());
+        let mut bad = d_out.clone();
+        bad[3].a_qd = DMatrix::zeros(CHAIN, 2);
+        assert!(run(&d, &bad, (0, 0)).is_err());
     }
 }
