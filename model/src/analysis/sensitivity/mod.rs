@@ -23,7 +23,7 @@ mod sizes;
 pub mod statics;
 pub mod total;
 
-pub use damping::{damped_sensitivity, DampedSensitivity};
+pub use damping::{damped_sensitivity, damped_sensitivity_dyn, DampedSensitivity};
 pub use elasticity::{elasticities, elasticities_dyn, parameter_values};
 pub use error::SensitivityError;
 pub use frequencies::{
