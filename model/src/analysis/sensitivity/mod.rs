@@ -40,5 +40,5 @@ pub use peak::{
     transmissibility_peak_sensitivity, transmissibility_peak_sensitivity_dyn, PeakChoice,
     PeakSensitivity, PEAK_FREQUENCY_STEP,
 };
-pub use statics::equilibrium_sensitivity;
+pub use statics::{equilibrium_sensitivity, equilibrium_sensitivity_dyn};
 pub use total::{total_sensitivity, TotalSensitivity, COORDINATE_STEP};

@@ -119,7 +119,7 @@ where
         d,
         out,
         d_out,
-        dq0,
+        dq0: SMatrix::from_column_slice(dq0.as_slice()),
     })
 }
 
