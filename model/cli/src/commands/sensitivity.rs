@@ -33,6 +33,7 @@ use model::analysis::modal::Damping;
 use model::analysis::sensitivity::{
     damped_sensitivity, damping_sensitivity, frequency_sensitivity, response_sensitivity_with_dyn,
     total_sensitivity, transmissibility_peak_sensitivity, transmissibility_sensitivity, PeakChoice,
+    TotalSensitivity,
 };
 use model::analysis::stability::stability;
 use model::analysis::statics::static_equilibrium;
@@ -343,9 +344,37 @@ where
                 .map_err(|e| CliError::context("the static equilibrium", e))?
                 .q;
             let t = total_sensitivity::<M, N, C, K, P>(p, &q).map_err(sens_error)?;
-            Ok((t.lin, t.d, t.out, t.d_out, Some((q, t.dq0))))
+            fixed_size(t, q).ok_or_else(|| {
+                CliError::msg(format!(
+                    "the total sensitivities do not have the {} model's sizes",
+                    M::KIND.name()
+                ))
+            })
         }
     }
+}
+
+/// The total sensitivities as the model's fixed-size matrices (exact copies), if they have
+/// its sizes.
+fn fixed_size<const N: usize, const C: usize, const K: usize, const P: usize>(
+    t: TotalSensitivity,
+    q: SVector<f64, N>,
+) -> Option<Linearized<N, C, K, P>> {
+    let d: Vec<Linearization<N, C>> = t.d.iter().map(|x| x.to_fixed()).collect::<Option<_>>()?;
+    let d_out: Vec<OutputLinearization<N, C, K>> = t
+        .d_out
+        .iter()
+        .map(|x| x.to_fixed())
+        .collect::<Option<_>>()?;
+    let dq0 = (t.dq0.shape() == (N, P))
+        .then(|| nalgebra::SMatrix::<f64, N, P>::from_column_slice(t.dq0.as_slice()))?;
+    Some((
+        t.lin.to_fixed()?,
+        d.try_into().ok()?,
+        t.out.to_fixed()?,
+        d_out.try_into().ok()?,
+        Some((q, dq0)),
+    ))
 }
 
 fn sens_error(e: model::analysis::sensitivity::SensitivityError) -> CliError {

@@ -2,9 +2,6 @@
 //! postures (their linearizations with derivatives, fixed-size and dynamic), and a chain of
 //! seven masses built by hand as matrices, a size no generated model of the crate has.
 
-// Each analysis's tests use the part of these they need.
-#![allow(dead_code)]
-
 use nalgebra::{DMatrix, SVector};
 
 use crate::dynamic::{DynLinearization, DynOutputLinearization};

@@ -41,4 +41,6 @@ pub use peak::{
     PeakSensitivity, PEAK_FREQUENCY_STEP,
 };
 pub use statics::{equilibrium_sensitivity, equilibrium_sensitivity_dyn};
-pub use total::{total_sensitivity, TotalSensitivity, COORDINATE_STEP};
+pub use total::{
+    total_sensitivity, total_sensitivity_dyn, LinearizeAt, TotalSensitivity, COORDINATE_STEP,
+};

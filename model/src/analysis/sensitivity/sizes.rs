@@ -32,9 +32,27 @@ pub(crate) fn shape(
     }
 }
 
-/// Which linearization a message is about: `lin` itself or its derivative in a parameter.
-fn of(k: Option<usize>) -> String {
-    k.map_or(String::new(), |k| format!("'s derivative in parameter {k}"))
+/// `Ok` if every matrix of `l` has the shape of a linearization of `n` coordinates and `c`
+/// channels (`M0`, `C0`, `K0` `n x n`, `B0` `n x c`, `r0` `n`), else an error naming the
+/// matrix of `l`, which `of` describes (`"'s derivative in parameter 3"`, empty for the
+/// linearization itself).
+pub(crate) fn linearization(
+    l: &DynLinearization,
+    (n, c): (usize, usize),
+    of: impl Fn() -> String,
+) -> Result<(), SensitivityError> {
+    shape(&l.m0, (n, n), || format!("M0{}", of()))?;
+    shape(&l.c0, (n, n), || format!("C0{}", of()))?;
+    shape(&l.k0, (n, n), || format!("K0{}", of()))?;
+    shape(&l.b0, (n, c), || format!("B0{}", of()))?;
+    if l.r0.len() != n {
+        return Err(mismatch(format!(
+            "r0{} has {} entries, expected {n}",
+            of(),
+            l.r0.len()
+        )));
+    }
+    Ok(())
 }
 
 /// The sizes `(n, c)` of `lin`, every matrix of it and of every derivative in `d` of the
@@ -49,25 +67,33 @@ pub(crate) fn linearizations(
             "a linearization with no coordinates has nothing to differentiate".into(),
         ));
     }
-    let check = |l: &DynLinearization, k: Option<usize>| -> Result<(), SensitivityError> {
-        shape(&l.m0, (n, n), || format!("M0{}", of(k)))?;
-        shape(&l.c0, (n, n), || format!("C0{}", of(k)))?;
-        shape(&l.k0, (n, n), || format!("K0{}", of(k)))?;
-        shape(&l.b0, (n, c), || format!("B0{}", of(k)))?;
-        if l.r0.len() != n {
-            return Err(mismatch(format!(
-                "r0{} has {} entries, expected {n}",
-                of(k),
-                l.r0.len()
-            )));
-        }
-        Ok(())
-    };
-    check(lin, None)?;
+    linearization(lin, (n, c), String::new)?;
     for (k, dk) in d.iter().enumerate() {
-        check(dk, Some(k))?;
+        linearization(dk, (n, c), || format!("'s derivative in parameter {k}"))?;
     }
     Ok((n, c))
+}
+
+/// `Ok` if every matrix of `o` has the shape of `k` outputs of `n` coordinates and `c`
+/// channels, else an error naming the matrix of `o`, which `of` describes.
+pub(crate) fn output(
+    o: &DynOutputLinearization,
+    (n, c, k): (usize, usize, usize),
+    of: impl Fn() -> String,
+) -> Result<(), SensitivityError> {
+    if o.value0.len() != k {
+        return Err(mismatch(format!(
+            "the output values{} have {} entries, expected {k}",
+            of(),
+            o.value0.len()
+        )));
+    }
+    shape(&o.p_q, (k, n), || format!("P_q{}", of()))?;
+    shape(&o.p_base, (k, c), || format!("P_base{}", of()))?;
+    shape(&o.a_qdd, (k, n), || format!("A_qdd{}", of()))?;
+    shape(&o.a_qd, (k, n), || format!("A_qd{}", of()))?;
+    shape(&o.a_q, (k, n), || format!("A_q{}", of()))?;
+    shape(&o.a_base, (k, c), || format!("A_base{}", of()))
 }
 
 /// The number of outputs `k` of `out`, every matrix of it and of every derivative in `d_out`
@@ -84,29 +110,11 @@ pub(crate) fn outputs(
             d_out.len()
         )));
     }
-    let check = |o: &DynOutputLinearization, q: Option<usize>| -> Result<(), SensitivityError> {
-        let of = || {
-            q.map_or(String::new(), |q| {
-                format!(" of the derivative in parameter {q}")
-            })
-        };
-        if o.value0.len() != k {
-            return Err(mismatch(format!(
-                "the output values{} have {} entries, expected {k}",
-                of(),
-                o.value0.len()
-            )));
-        }
-        shape(&o.p_q, (k, n), || format!("P_q{}", of()))?;
-        shape(&o.p_base, (k, c), || format!("P_base{}", of()))?;
-        shape(&o.a_qdd, (k, n), || format!("A_qdd{}", of()))?;
-        shape(&o.a_qd, (k, n), || format!("A_qd{}", of()))?;
-        shape(&o.a_q, (k, n), || format!("A_q{}", of()))?;
-        shape(&o.a_base, (k, c), || format!("A_base{}", of()))
-    };
-    check(out, None)?;
+    output(out, (n, c, k), String::new)?;
     for (q, dq) in d_out.iter().enumerate() {
-        check(dq, Some(q))?;
+        output(dq, (n, c, k), || {
+            format!(" of the derivative in parameter {q}")
+        })?;
     }
     Ok(k)
 }
