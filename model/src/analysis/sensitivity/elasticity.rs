@@ -54,7 +54,10 @@ pub fn elasticities<const R: usize, const P: usize>(
 
 #[cfg(test)]
 mod tests {
+    use super::super::fixtures::*;
+    use super::super::natural_frequency_sensitivities;
     use super::*;
+    use crate::models::{HeadNeck4, HeadNeck6};
 
     /// `f = sqrt(k / m) / 2 pi` has elasticity 1/2 in `k` and -1/2 in `m` whatever the values.
     #[test]
@@ -68,22 +71,31 @@ mod tests {
         assert!(elasticities(&SVector::<f64, 1>::new(0.0), &df, &[k, m]).is_err());
     }
 
-    /// The dynamic core gives the fixed-size entry point's bits, and refuses sizes that do
-    /// not agree.
+    /// The dynamic core gives the fixed-size entry point's bits on the natural frequencies of
+    /// HeadNeck4 and HeadNeck6, and refuses sizes that do not agree.
     #[test]
     fn the_dynamic_core_is_the_fixed_size_entry_point() {
-        let f = SVector::<f64, 3>::new(1.7, 4.1, 9.3);
-        let df = SMatrix::<f64, 3, 2>::new(0.01, -0.2, 0.3, 1.0 / 3.0, -0.05, 7.0);
-        let p = [0.9, 210.0];
-        let fixed = elasticities(&f, &df, &p).unwrap();
-        let (fd, dfd) = (
-            DVector::from_column_slice(f.as_slice()),
-            DMatrix::from_column_slice(3, 2, df.as_slice()),
-        );
-        let dynamic = elasticities_dyn(&fd, &dfd, &p).unwrap();
-        assert_eq!(format!("{dynamic:?}"), format!("{fixed:?}"));
-        assert_eq!(dynamic.shape(), (3, 2));
-        assert!(elasticities_dyn(&fd, &dfd, &p[..1]).is_err());
-        assert!(elasticities_dyn(&fd.rows(0, 2).into_owned(), &dfd, &p).is_err());
+        fn check<M, const N: usize, const C: usize, const K: usize, const P: usize>(
+            p: &M::Parameters,
+            q0: &SVector<f64, N>,
+        ) where
+            M: crate::runtime::LinearSensitivity<N, C, K, P>,
+        {
+            let s = natural_frequency_sensitivities::<M, N, C, K, P>(p, q0).unwrap();
+            let values: [f64; P] = parameter_values(p);
+            let f = SVector::<f64, N>::from_column_slice(s.frequencies_hz.as_slice());
+            let df = SMatrix::<f64, N, P>::from_column_slice(s.d_frequencies_hz.as_slice());
+            let fixed = elasticities(&f, &df, &values).unwrap();
+            let dynamic = elasticities_dyn(&s.frequencies_hz, &s.d_frequencies_hz, &values);
+            assert_eq!(bits(&dynamic.unwrap()), bits(&fixed));
+            assert_eq!(fixed.shape(), (N, P));
+            let (f, df) = (&s.frequencies_hz, &s.d_frequencies_hz);
+            assert!(elasticities_dyn(f, df, &values[1..]).is_err());
+            assert!(elasticities_dyn(&f.rows(0, N - 1).into_owned(), df, &values).is_err());
+        }
+        let (p, q0) = head_neck4();
+        check::<HeadNeck4, 4, 3, 6, P4>(&p, &q0);
+        let (p, q0) = head_neck6();
+        check::<HeadNeck6, 6, 3, 6, P6>(&p, &q0);
     }
 }

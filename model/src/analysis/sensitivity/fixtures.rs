@@ -5,9 +5,7 @@
 use nalgebra::{DMatrix, SVector};
 
 use crate::dynamic::{DynLinearization, DynOutputLinearization};
-use crate::models::{
-    HeadNeck4, HeadNeck4Parameters, HeadNeck6, HeadNeck6Parameters, HeadNeck6Required,
-};
+use crate::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck6, HeadNeck6Parameters};
 use crate::runtime::LinearSensitivity;
 use crate::{Linearization, OutputLinearization};
 
@@ -78,7 +76,8 @@ pub(crate) fn head_neck4_point() -> Point<4, 3, 6, P4> {
 /// HeadNeck6 with round-number parameters of the case study's size (products of inertia
 /// included, springs stiff enough for a stable posture) and a flexed, bent posture.
 pub(crate) fn head_neck6() -> (HeadNeck6Parameters, SVector<f64, 6>) {
-    let p = HeadNeck6Required {
+    // Every value given, so the point does not depend on which parameters have defaults.
+    let p = HeadNeck6Parameters {
         m_n: 1.06,
         m_h: 6.3,
         l_n: 0.051,
@@ -103,8 +102,7 @@ pub(crate) fn head_neck6() -> (HeadNeck6Parameters, SVector<f64, 6>) {
         beta_phi_h: 10.0,
         beta_psi_h: 15.0,
         g: 9.81,
-    }
-    .into();
+    };
     (p, SVector::<f64, 6>::new(0.1, 0.05, 0.02, 0.15, 0.05, 0.03))
 }
 

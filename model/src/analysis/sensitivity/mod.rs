@@ -9,6 +9,18 @@
 //! equilibrium that moves with the parameters ([`total`]).
 //! Every derivative of the first five is a partial derivative at a fixed operating point
 //! `q0`, in the parameters' declaration order; [`total`] turns them into total ones.
+//!
+//! Each analysis is one implementation on nalgebra's dynamic matrices, for a model whose
+//! sizes are known only at run time: a core named `*_dyn` taking a
+//! [`crate::dynamic::DynLinearization`] and its derivatives, one per parameter (and
+//! [`crate::dynamic::DynOutputLinearization`]s where outputs enter), which checks their sizes
+//! and returns an error, not a panic, when they do not agree. The fixed-size functions of
+//! generated models keep their names and parameters and call the core on exact copies of
+//! their matrices; every result type is dynamic (`n x p` derivative matrices, `n`
+//! coordinates, `p` parameters). The cores form their products with
+//! [`crate::analysis::dense::product`] and [`crate::analysis::dense::dot`], in the order the
+//! fixed-size arithmetic formed them, so a generated model gives the same bits through either
+//! path.
 
 pub mod damping;
 pub mod elasticity;
