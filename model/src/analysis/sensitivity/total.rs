@@ -10,10 +10,11 @@
 //! ```
 //!
 //! Substituting these total derivatives for the partial ones in any analysis of this module
-//! ([`super::frequency_sensitivity`], [`super::damped_sensitivity`], the frequency response,
-//! [`super::peak`]) gives that analysis's total derivative, because each is a function of the
-//! matrices alone. The second-order information `dX/dq_j` is not generated; it is a central
-//! difference of the generated (exact) linearization in `q` alone, with step
+//! ([`super::frequency_sensitivity_dyn`], [`super::damped_sensitivity_dyn`], the frequency
+//! response, [`super::peak`]) gives that analysis's total derivative, because each is a
+//! function of the matrices alone. The second-order information `dX/dq_j` is not generated;
+//! it is a central difference of the (exact) linearization in `q` alone, the generated one
+//! or any other a closure gives ([`total_sensitivity_dyn`]), with step
 //! [`COORDINATE_STEP`]` max(1, |q_j|)`: the entries are smooth trigonometric polynomials of
 //! the coordinates with derivatives of the entries' size, so truncation is ~`1e-12` and
 //! rounding ~`1e-16 / 1e-6 = 1e-10` of an entry's size (tests: against central differences
