@@ -30,7 +30,7 @@
 use derivation::equality::SplitMix;
 use model::analysis::modal::{damped_modes, undamped_modes, Damping};
 use model::analysis::sensitivity::{
-    damped_sensitivity, elasticities, equilibrium_sensitivity, natural_frequency_sensitivities,
+    damped_sensitivity, elasticities_dyn, equilibrium_sensitivity, natural_frequency_sensitivities,
     parameter_values, response_sensitivity, transmissibility_sensitivity, SensitivityError,
 };
 use model::analysis::statics::static_equilibrium;
@@ -395,12 +395,12 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         M::linearize_outputs(p, q0),
         "the same output linearization"
     );
-    let (t, d_t) = transmissibility_sensitivity(&s, &out, &d_out);
+    let (t, d_t) = transmissibility_sensitivity(&s, &out, &d_out).unwrap();
     let t_of = |p: &M::Parameters| {
         let (l, d) = M::linearize_with_sensitivities(p, q0);
         let r = response_sensitivity(&l, &d, damping, frequency_hz).unwrap();
         let (o, d_o) = M::linearize_outputs_with_sensitivities(p, q0);
-        transmissibility_sensitivity(&r, &o, &d_o).0
+        transmissibility_sensitivity(&r, &o, &d_o).unwrap().0
     };
     let tmax = t.iter().fold(0.0f64, |m, z| m.max(z.norm()));
     for k in 0..P {
@@ -408,7 +408,7 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         let step = 1e-5 * sk;
         let fd =
             (h_of(&moved(p, k, step)) - h_of(&moved(p, k, -step))) / Complex::new(2.0 * step, 0.0);
-        let exact = s.d_h[k];
+        let exact = &s.d_h[k];
         let dmax = exact.iter().fold(0.0f64, |m, z| m.max(z.norm()));
         let err = (exact - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
         assert!(
@@ -420,7 +420,7 @@ fn response_violation<M, const N: usize, const C: usize, const K: usize, const P
         let fd =
             (t_of(&moved(p, k, step)) - t_of(&moved(p, k, -step))) / Complex::new(2.0 * step, 0.0);
         let dmax = d_t[k].iter().fold(0.0f64, |m, z| m.max(z.norm()));
-        let err = (d_t[k] - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
+        let err = (&d_t[k] - fd).iter().fold(0.0f64, |m, z| m.max(z.norm()));
         assert!(
             err <= 1e-6 * (tmax / sk + dmax),
             "{}: dT/d{} at {frequency_hz} Hz: error {err:e}, |dT| {dmax:e}",
@@ -505,7 +505,7 @@ fn elasticities_obey_the_scaling_laws() {
         let (p, q0) = (head_neck4_params(&mut rng), head_neck4_q0(&mut rng));
         let s = natural_frequency_sensitivities::<HeadNeck4, 4, 3, 6, P4>(&p, &q0).unwrap();
         let values: [f64; P4] = parameter_values(&p);
-        let e = elasticities(&s.frequencies_hz, &s.d_frequencies_hz, &values).unwrap();
+        let e = elasticities_dyn(&s.frequencies_hz, &s.d_frequencies_hz, &values).unwrap();
         for i in 0..4 {
             // Mass, inertia and spring scale together (g fixed: gravity's stiffness m g L
             // scales with the masses as the springs do).

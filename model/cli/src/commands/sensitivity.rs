@@ -31,11 +31,13 @@ use nalgebra::SVector;
 
 use model::analysis::modal::Damping;
 use model::analysis::sensitivity::{
-    damped_sensitivity, damping_sensitivity, frequency_sensitivity, response_sensitivity_with,
+    damped_sensitivity, damping_sensitivity, frequency_sensitivity, response_sensitivity_with_dyn,
     total_sensitivity, transmissibility_peak_sensitivity, transmissibility_sensitivity, PeakChoice,
+    TotalSensitivity,
 };
 use model::analysis::stability::stability;
 use model::analysis::statics::static_equilibrium;
+use model::dynamic::DynLinearization;
 use model::runtime::{LinearSensitivity, Linearization, OutputLinearization};
 use model::ParameterSet;
 use thesis::study::{Axis, CaseModel, Inputs, ModelKind, ModelVisitor};
@@ -350,9 +352,37 @@ where
                 .map_err(|e| CliError::context("the static equilibrium", e))?
                 .q;
             let t = total_sensitivity::<M, N, C, K, P>(p, &q).map_err(sens_error)?;
-            Ok((t.lin, t.d, t.out, t.d_out, Some((q, t.dq0))))
+            fixed_size(t, q).ok_or_else(|| {
+                CliError::msg(format!(
+                    "the total sensitivities do not have the {} model's sizes",
+                    M::KIND.name()
+                ))
+            })
         }
     }
+}
+
+/// The total sensitivities as the model's fixed-size matrices (exact copies), if they have
+/// its sizes.
+fn fixed_size<const N: usize, const C: usize, const K: usize, const P: usize>(
+    t: TotalSensitivity,
+    q: SVector<f64, N>,
+) -> Option<Linearized<N, C, K, P>> {
+    let d: Vec<Linearization<N, C>> = t.d.iter().map(|x| x.to_fixed()).collect::<Option<_>>()?;
+    let d_out: Vec<OutputLinearization<N, C, K>> = t
+        .d_out
+        .iter()
+        .map(|x| x.to_fixed())
+        .collect::<Option<_>>()?;
+    let dq0 = (t.dq0.shape() == (N, P))
+        .then(|| nalgebra::SMatrix::<f64, N, P>::from_column_slice(t.dq0.as_slice()))?;
+    Some((
+        t.lin.to_fixed()?,
+        d.try_into().ok()?,
+        t.out.to_fixed()?,
+        d_out.try_into().ok()?,
+        Some((q, dq0)),
+    ))
 }
 
 fn sens_error(e: model::analysis::sensitivity::SensitivityError) -> CliError {
@@ -500,8 +530,11 @@ where
     }
     if let Some(hz) = r.at_hz {
         let (c, dc) = damping_sensitivity(&lin, &d, damping).map_err(sens_error)?;
-        let resp = response_sensitivity_with(&lin, &d, &c, &dc, hz).map_err(sens_error)?;
-        let (t, d_t) = transmissibility_sensitivity(&resp, &out, &d_out);
+        let dynamic: Vec<DynLinearization> = d.iter().map(DynLinearization::from).collect();
+        let resp =
+            response_sensitivity_with_dyn(&DynLinearization::from(&lin), &dynamic, &c, &dc, hz)
+                .map_err(sens_error)?;
+        let (t, d_t) = transmissibility_sensitivity(&resp, &out, &d_out).map_err(sens_error)?;
         let magnitude = |z: nalgebra::Complex<f64>, dz: nalgebra::Complex<f64>| {
             (z.norm(), (z.conj() * dz).re / z.norm())
         };
