@@ -131,16 +131,19 @@ pub fn static_equilibrium_dyn(
             .residual(p, q.as_slice(), &zero, &zero, &rest)
             .map_err(EquilibriumError::Model)
     };
+    // the norm summed as nalgebra sums a fixed-size vector's (`dense::dot`), so that a
+    // generated model reached through the dynamic interface takes the same Newton steps
+    let norm = |v: &DVector<f64>| crate::analysis::dense::dot(v, v).sqrt();
     let mut q = DVector::from_column_slice(start);
     let mut r = residual(&q)?;
-    let scale = 1.0 + r.norm();
+    let scale = 1.0 + norm(&r);
     for it in 0..100 {
-        let norm = r.norm();
-        if norm <= 1e-12 * scale {
+        let r_norm = norm(&r);
+        if r_norm <= 1e-12 * scale {
             return Ok(DynEquilibrium {
                 q,
                 iterations: it,
-                residual_norm: norm,
+                residual_norm: r_norm,
             });
         }
         let k0 = model
@@ -155,7 +158,7 @@ pub fn static_equilibrium_dyn(
         loop {
             let trial = &q + &step * t;
             let rt = residual(&trial)?;
-            if rt.norm() < norm || t < 1e-6 {
+            if norm(&rt) < r_norm || t < 1e-6 {
                 q = trial;
                 r = rt;
                 break;
@@ -164,7 +167,7 @@ pub fn static_equilibrium_dyn(
         }
     }
     Err(EquilibriumError::NoConvergence {
-        residual_norm: r.norm(),
+        residual_norm: norm(&r),
     })
 }
 
