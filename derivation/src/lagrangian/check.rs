@@ -162,7 +162,8 @@ pub struct Description {
 pub fn first_paragraph(lines: &[String]) -> String {
     lines
         .iter()
-        .flat_map(|l| l.lines())
+        // `split`, not `lines`: an empty doc line (`///`) is a paragraph break, one empty line.
+        .flat_map(|l| l.split('\n'))
         .map(str::trim)
         .skip_while(|l| l.is_empty())
         .take_while(|l| !l.is_empty())
@@ -900,4 +901,20 @@ pub fn derived_equations(
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::first_paragraph;
+
+    #[test]
+    fn the_first_paragraph_is_joined_on_one_line() {
+        let lines = |v: &[&str]| v.iter().map(|s| s.to_string()).collect::<Vec<_>>();
+        let doc = lines(&["", "A first", "paragraph.", "", "A second."]);
+        assert_eq!(first_paragraph(&doc), "A first paragraph.");
+        // A block comment is one attribute of several lines.
+        let block = lines(&["Block\n   comment.\n\n The rest."]);
+        assert_eq!(first_paragraph(&block), "Block comment.");
+        assert_eq!(first_paragraph(&[]), "");
+    }
 }
