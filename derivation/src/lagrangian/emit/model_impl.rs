@@ -97,7 +97,9 @@ pub fn item(cx: &Context, b: &Built, text: &EquationText) -> TokenStream {
     } = text;
     let description = description(&decl.description);
     quote! {
+        // The description holds the author's numbers (defaults, operating point).
         #[automatically_derived]
+        #[allow(clippy::approx_constant)]
         impl ::model::Model<#n, #c, #k> for #name {
             type Parameters = #pname;
             const NAME: &'static str = #name_str;

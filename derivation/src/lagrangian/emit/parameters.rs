@@ -170,7 +170,9 @@ fn required(cx: &Context, decl: &Declarations, rname: &Ident) -> TokenStream {
             #( #docs pub #fields: f64, )*
         }
 
+        // Defaults are the author's numbers: a mass of 6.28 kg is not an approximation of tau.
         #[automatically_derived]
+        #[allow(clippy::approx_constant)]
         impl ::core::convert::From<#rname> for #pname {
             fn from(required: #rname) -> Self {
                 let #rname { #( #fields ),* } = required;
@@ -178,6 +180,7 @@ fn required(cx: &Context, decl: &Declarations, rname: &Ident) -> TokenStream {
             }
         }
 
+        #[allow(clippy::approx_constant)]
         impl #pname {
             /// The declared default values, `(name, value)`, in declaration order; the
             /// parameters not listed are required.
