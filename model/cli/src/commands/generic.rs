@@ -25,7 +25,7 @@ pub fn parameters(model: &dyn DynModel, run: &Run) -> Result<ModelParameters, Cl
 /// The setup of `model` from `params`.
 pub fn setup<'m>(model: &'m dyn DynModel, params: &ModelParameters) -> Result<Setup<'m>, CliError> {
     Setup::new(model, params.values.clone(), params.operating_point.clone())
-        .map_err(|e| CliError::context(format!("{}", model.name()), e))
+        .map_err(|e| CliError::context(model.name(), e))
 }
 
 /// How a declared unit is shown (the convention's unit of its dimension); a unit that does
