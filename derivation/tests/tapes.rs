@@ -230,20 +230,23 @@ fn superinstructions_and_orders_change_no_bit() {
             &program,
             &layout,
             Options {
-                multiply_add: false,
-                multiply3: false,
+                fuse_sums: false,
+                fuse_products: false,
                 order: Order::Program,
+                accumulator: false,
             },
         );
-        for (multiply_add, multiply3, order) in [
-            (true, true, Order::Interleaved),
-            (true, false, Order::Program),
-            (false, true, Order::Interleaved),
+        for (fuse_sums, fuse_products, order, accumulator) in [
+            (true, true, Order::Interleaved, true),
+            (true, false, Order::Program, true),
+            (false, true, Order::Interleaved, false),
+            (true, true, Order::Program, false),
         ] {
             let options = Options {
-                multiply_add,
-                multiply3,
+                fuse_sums,
+                fuse_products,
                 order,
+                accumulator,
             };
             let tape = compile_with(&mut built, &program, &layout, options);
             assert!(tape.instructions() <= reference.instructions());
@@ -319,6 +322,13 @@ fn sensitivities_on_demand_are_the_declared_ones() {
             .slots
     );
     assert!(t.output_sensitivity.is_some());
+}
+
+#[test]
+fn a_tape_is_shared_across_threads() {
+    fn check<T: Clone + std::fmt::Debug + Send + Sync>() {}
+    check::<Tape>();
+    check::<runtime::Tapes>();
 }
 
 #[test]

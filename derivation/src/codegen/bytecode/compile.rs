@@ -5,28 +5,36 @@
 
 use std::collections::HashMap;
 
-use super::{Ins, Tape, TapeError};
+use super::ins::{Ins, Kind};
+use super::{Tape, TapeError};
 use crate::codegen::schedule::{walk, Call, Emitter, Name, Order, Schedule, Step};
 use crate::codegen::Program;
 use crate::expr::{Pool, SymbolId};
 
-/// Which superinstructions [`compile`] may form (all by default; the benchmarks compare).
+/// Choices of [`compile`] (all on by default; the tests check that no choice changes a bit,
+/// the benchmarks what each saves).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub struct Options {
-    /// `a * b ± c` and `c ± a * b` from a product read once by a sum.
-    pub multiply_add: bool,
-    /// `(a * b) * c` from a product read once by a product.
-    pub multiply3: bool,
+    /// Products read once by a product or a negation fused into it: `(a * b) * c`,
+    /// `((a * b) * c) * d`, `-(a * b)`.
+    pub fuse_products: bool,
+    /// Products read once by a sum fused into it: `a * b ± c`, `c - a * b`, `a * b ± c * d`,
+    /// `(a * b) * c ± d`, `d - (a * b) * c`.
+    pub fuse_sums: bool,
     /// The order of the schedule.
     pub order: Order,
+    /// Operands that are the previous instruction's result read from the interpreter's
+    /// accumulator (`lower`).
+    pub accumulator: bool,
 }
 
 impl Default for Options {
     fn default() -> Self {
         Options {
-            multiply_add: true,
-            multiply3: true,
+            fuse_products: true,
+            fuse_sums: true,
             order: Order::Interleaved,
+            accumulator: true,
         }
     }
 }
@@ -45,152 +53,6 @@ enum Home {
     Value,
 }
 
-/// A single-assignment instruction: the shape of [`Ins`] over virtual registers.
-#[derive(Debug, Clone, Copy)]
-enum Ir {
-    Add(V, V, V),
-    Sub(V, V, V),
-    Mul(V, V, V),
-    Div(V, V, V),
-    /// `d = a * b + c`.
-    MulAdd(V, V, V, V),
-    /// `d = c + a * b`.
-    AddMul(V, V, V, V),
-    /// `d = a * b - c`.
-    MulSub(V, V, V, V),
-    /// `d = c - a * b`.
-    SubMul(V, V, V, V),
-    /// `d = (a * b) * c`.
-    Mul3(V, V, V, V),
-    Neg(V, V),
-    Copy(V, V),
-    Call(Call, V, V),
-    Powf(V, V, V),
-    /// `(s, c) = sincos(a)`.
-    SinCos(V, V, V),
-    /// Removed by fusion.
-    Dead,
-}
-
-impl Ir {
-    /// The registers written.
-    fn defs(&self) -> [Option<V>; 2] {
-        match *self {
-            Ir::Add(d, ..)
-            | Ir::Sub(d, ..)
-            | Ir::Mul(d, ..)
-            | Ir::Div(d, ..)
-            | Ir::MulAdd(d, ..)
-            | Ir::AddMul(d, ..)
-            | Ir::MulSub(d, ..)
-            | Ir::SubMul(d, ..)
-            | Ir::Mul3(d, ..)
-            | Ir::Neg(d, _)
-            | Ir::Copy(d, _)
-            | Ir::Call(_, d, _)
-            | Ir::Powf(d, ..) => [Some(d), None],
-            Ir::SinCos(s, c, _) => [Some(s), Some(c)],
-            Ir::Dead => [None, None],
-        }
-    }
-
-    /// The registers read.
-    fn uses(&self) -> Vec<V> {
-        match *self {
-            Ir::Add(_, a, b) | Ir::Sub(_, a, b) | Ir::Mul(_, a, b) | Ir::Div(_, a, b) => {
-                vec![a, b]
-            }
-            Ir::MulAdd(_, a, b, c)
-            | Ir::AddMul(_, c, a, b)
-            | Ir::MulSub(_, a, b, c)
-            | Ir::SubMul(_, c, a, b)
-            | Ir::Mul3(_, a, b, c) => vec![a, b, c],
-            Ir::Neg(_, a) | Ir::Copy(_, a) | Ir::Call(_, _, a) | Ir::SinCos(_, _, a) => vec![a],
-            Ir::Powf(_, a, e) => vec![a, e],
-            Ir::Dead => Vec::new(),
-        }
-    }
-
-    /// The instruction with every register renamed by `f`.
-    fn map(&self, f: &mut dyn FnMut(V) -> u32) -> Option<Ins> {
-        Some(match *self {
-            Ir::Add(d, a, b) => Ins::Add {
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::Sub(d, a, b) => Ins::Sub {
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::Mul(d, a, b) => Ins::Mul {
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::Div(d, a, b) => Ins::Div {
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::MulAdd(d, a, b, c) => Ins::MulAdd {
-                a: f(a),
-                b: f(b),
-                c: f(c),
-                d: f(d),
-            },
-            Ir::AddMul(d, c, a, b) => Ins::AddMul {
-                c: f(c),
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::MulSub(d, a, b, c) => Ins::MulSub {
-                a: f(a),
-                b: f(b),
-                c: f(c),
-                d: f(d),
-            },
-            Ir::SubMul(d, c, a, b) => Ins::SubMul {
-                c: f(c),
-                a: f(a),
-                b: f(b),
-                d: f(d),
-            },
-            Ir::Mul3(d, a, b, c) => Ins::Mul3 {
-                a: f(a),
-                b: f(b),
-                c: f(c),
-                d: f(d),
-            },
-            Ir::Neg(d, a) => Ins::Neg { a: f(a), d: f(d) },
-            Ir::Copy(d, a) => Ins::Copy { a: f(a), d: f(d) },
-            Ir::Call(call, d, a) => {
-                let (a, d) = (f(a), f(d));
-                match call {
-                    Call::Sqrt => Ins::Sqrt { d, a },
-                    Call::Exp => Ins::Exp { d, a },
-                    Call::Ln => Ins::Ln { d, a },
-                    Call::Sin => Ins::Sin { d, a },
-                    Call::Cos => Ins::Cos { d, a },
-                }
-            }
-            Ir::Powf(d, a, e) => Ins::Powf {
-                a: f(a),
-                e: f(e),
-                d: f(d),
-            },
-            Ir::SinCos(s, c, a) => Ins::SinCos {
-                a: f(a),
-                s: f(s),
-                c: f(c),
-            },
-            Ir::Dead => return None,
-        })
-    }
-}
-
 /// The back end of [`walk`] that records instructions.
 struct Builder<'a> {
     input_index: &'a dyn Fn(SymbolId) -> Option<usize>,
@@ -198,7 +60,7 @@ struct Builder<'a> {
     inputs: HashMap<usize, V>,
     constants: Vec<f64>,
     constant_of: HashMap<u64, V>,
-    code: Vec<Ir>,
+    code: Vec<Ins>,
     names: HashMap<Name, V>,
     /// The first mistake met (the emitter's methods cannot fail).
     error: Option<TapeError>,
@@ -210,9 +72,9 @@ impl Builder<'_> {
         (self.homes.len() - 1) as V
     }
 
-    fn push(&mut self, make: impl FnOnce(V) -> Ir) -> V {
+    fn push(&mut self, kind: Kind, sources: &[V]) -> V {
         let d = self.value();
-        self.code.push(make(d));
+        self.code.push(Ins::new(kind, d, sources));
         d
     }
 
@@ -285,29 +147,29 @@ impl Emitter for Builder<'_> {
         self.constant(1.0)
     }
     fn add(&mut self, a: V, b: V) -> V {
-        self.push(|d| Ir::Add(d, a, b))
+        self.push(Kind::Add, &[a, b])
     }
     fn sub(&mut self, a: V, b: V) -> V {
-        self.push(|d| Ir::Sub(d, a, b))
+        self.push(Kind::Sub, &[a, b])
     }
     fn mul(&mut self, a: V, b: V) -> V {
-        self.push(|d| Ir::Mul(d, a, b))
+        self.push(Kind::Mul, &[a, b])
     }
     fn div(&mut self, a: V, b: V) -> V {
-        self.push(|d| Ir::Div(d, a, b))
+        self.push(Kind::Div, &[a, b])
     }
     fn neg(&mut self, a: V) -> V {
-        self.push(|d| Ir::Neg(d, a))
+        self.push(Kind::Neg, &[a])
     }
     fn group(&mut self, a: V) -> V {
         a
     }
     fn call(&mut self, f: Call, a: V) -> V {
-        self.push(|d| Ir::Call(f, d, a))
+        self.push(Kind::Call(f), &[a])
     }
     fn powf(&mut self, a: V, e: f64) -> V {
         let e = self.constant(literal(e));
-        self.push(|d| Ir::Powf(d, a, e))
+        self.push(Kind::Powf, &[a, e])
     }
     fn square_in(&mut self, b: V, body: &mut dyn FnMut(&mut Self, V) -> V) -> V {
         let s = self.mul(b, b);
@@ -323,7 +185,9 @@ fn record(pool: &mut Pool, schedule: &Schedule, b: &mut Builder, outputs: usize)
             Step::SinCos { arg, sin, cos } => {
                 let a = walk(pool, arg, b);
                 let (s, c) = (b.value(), b.value());
-                b.code.push(Ir::SinCos(s, c, a));
+                let mut ins = Ins::new(Kind::SinCos, s, &[a]);
+                ins.d2 = c;
+                b.code.push(ins);
                 b.bind(sin, s);
                 b.bind(cos, c);
             }
@@ -376,60 +240,95 @@ fn record(pool: &mut Pool, schedule: &Schedule, b: &mut Builder, outputs: usize)
         .collect()
 }
 
-/// Fuses a product read by exactly one instruction, a sum or a product, into that
-/// instruction. The fused instruction rounds exactly as the pair did (`a * b` rounded, then
-/// the sum or product rounded): no fused multiply-add.
-fn fuse(code: &mut [Ir], homes: &[Home], outputs: &[V], options: Options) {
-    let mut uses = vec![0usize; homes.len()];
+/// Fuses products read by exactly one instruction into it: a product or a negation
+/// (`fuse_products`), a sum (`fuse_sums`). The fused instruction performs the same roundings
+/// in the same order as the pair did (`a * b` rounded, then the sum rounded: no fused
+/// multiply-add); only the commutativity of IEEE addition and multiplication is used
+/// (`x + a * b` is `a * b + x`, `x * (a * b)` is `(a * b) * x`, bit for bit).
+fn fuse(code: &mut [Ins], values: usize, outputs: &[V], options: Options) {
+    let mut uses = vec![0usize; values];
     for ins in code.iter() {
-        for v in ins.uses() {
+        for &v in ins.sources() {
             uses[v as usize] += 1;
         }
     }
     for &v in outputs {
         uses[v as usize] += 1;
     }
-    let mut def: Vec<Option<usize>> = vec![None; homes.len()];
+    let mut def: Vec<Option<usize>> = vec![None; values];
     for (i, ins) in code.iter().enumerate() {
-        for d in ins.defs().into_iter().flatten() {
+        for d in ins.dests() {
             def[d as usize] = Some(i);
         }
     }
-    // the product defining `v`, if only one instruction reads `v`
-    let product = |code: &[Ir], v: V| -> Option<(usize, V, V)> {
+    // the product of `kind` defining `v`, if only one instruction reads `v`
+    let producer = |code: &[Ins], v: V, kind: Kind| -> Option<(usize, [V; 4])> {
         if uses[v as usize] != 1 {
             return None;
         }
         let j = def[v as usize]?;
-        match code[j] {
-            Ir::Mul(_, a, b) => Some((j, a, b)),
-            _ => None,
-        }
+        (code[j].kind == kind).then_some((j, code[j].s))
     };
     for i in 0..code.len() {
-        let fused = match code[i] {
-            Ir::Add(d, x, y) if options.multiply_add => {
-                if let Some((j, a, b)) = product(code, y) {
-                    Some((j, Ir::AddMul(d, x, a, b)))
+        let Ins { kind, d, s, .. } = code[i];
+        let [x, y, ..] = s;
+        let p2 = |v| producer(code, v, Kind::Mul);
+        let p3 = |v| producer(code, v, Kind::Mul3);
+        // (consumed instructions, new instruction)
+        let fused: Option<(Vec<usize>, Kind, Vec<V>)> = match kind {
+            Kind::Mul if options.fuse_products => {
+                if let Some((j, [a, b, c, _])) = p3(x) {
+                    Some((vec![j], Kind::Mul4, vec![a, b, c, y]))
+                } else if let Some((j, [a, b, c, _])) = p3(y) {
+                    Some((vec![j], Kind::Mul4, vec![a, b, c, x]))
+                } else if let Some((j, [a, b, ..])) = p2(x) {
+                    Some((vec![j], Kind::Mul3, vec![a, b, y]))
                 } else {
-                    product(code, x).map(|(j, a, b)| (j, Ir::MulAdd(d, a, b, y)))
+                    p2(y).map(|(j, [a, b, ..])| (vec![j], Kind::Mul3, vec![a, b, x]))
                 }
             }
-            Ir::Sub(d, x, y) if options.multiply_add => {
-                if let Some((j, a, b)) = product(code, y) {
-                    Some((j, Ir::SubMul(d, x, a, b)))
-                } else {
-                    product(code, x).map(|(j, a, b)| (j, Ir::MulSub(d, a, b, y)))
+            Kind::Neg if options.fuse_products => {
+                p2(x).map(|(j, [a, b, ..])| (vec![j], Kind::NegMul, vec![a, b]))
+            }
+            Kind::Add if options.fuse_sums => match (p2(x), p2(y)) {
+                (Some((j, [a, b, ..])), Some((k, [c, e, ..]))) => {
+                    Some((vec![j, k], Kind::Dot, vec![a, b, c, e]))
                 }
-            }
-            Ir::Mul(d, x, y) if options.multiply3 => {
-                product(code, x).map(|(j, a, b)| (j, Ir::Mul3(d, a, b, y)))
-            }
+                _ => {
+                    if let Some((j, [a, b, c, _])) = p3(x) {
+                        Some((vec![j], Kind::Mul3Add, vec![a, b, c, y]))
+                    } else if let Some((j, [a, b, c, _])) = p3(y) {
+                        Some((vec![j], Kind::Mul3Add, vec![a, b, c, x]))
+                    } else if let Some((j, [a, b, ..])) = p2(y) {
+                        Some((vec![j], Kind::MulAdd, vec![a, b, x]))
+                    } else {
+                        p2(x).map(|(j, [a, b, ..])| (vec![j], Kind::MulAdd, vec![a, b, y]))
+                    }
+                }
+            },
+            Kind::Sub if options.fuse_sums => match (p2(x), p2(y)) {
+                (Some((j, [a, b, ..])), Some((k, [c, e, ..]))) => {
+                    Some((vec![j, k], Kind::DotSub, vec![a, b, c, e]))
+                }
+                _ => {
+                    if let Some((j, [a, b, c, _])) = p3(y) {
+                        Some((vec![j], Kind::SubMul3, vec![a, b, c, x]))
+                    } else if let Some((j, [a, b, ..])) = p2(y) {
+                        Some((vec![j], Kind::SubMul, vec![a, b, x]))
+                    } else if let Some((j, [a, b, c, _])) = p3(x) {
+                        Some((vec![j], Kind::Mul3Sub, vec![a, b, c, y]))
+                    } else {
+                        p2(x).map(|(j, [a, b, ..])| (vec![j], Kind::MulSub, vec![a, b, y]))
+                    }
+                }
+            },
             _ => None,
         };
-        if let Some((j, ins)) = fused {
-            code[j] = Ir::Dead;
-            code[i] = ins;
+        if let Some((consumed, kind, sources)) = fused {
+            for j in consumed {
+                code[j].kind = Kind::Dead;
+            }
+            code[i] = Ins::new(kind, d, &sources);
         }
     }
 }
@@ -462,11 +361,8 @@ pub(super) fn compile(
         mut code,
         ..
     } = b;
-    fuse(&mut code, &homes, &outputs, options);
-    let mut code: Vec<Ir> = code
-        .into_iter()
-        .filter(|i| !matches!(i, Ir::Dead))
-        .collect();
+    fuse(&mut code, homes.len(), &outputs, options);
+    let mut code: Vec<Ins> = code.into_iter().filter(|i| i.kind != Kind::Dead).collect();
     let input_len = homes
         .iter()
         .filter_map(|h| match h {
@@ -499,32 +395,29 @@ pub(super) fn compile(
     }
     for (k, v) in copies {
         // a fresh virtual register placed at the output
-        code.push(Ir::Copy(place.len() as V, v));
+        code.push(Ins::new(Kind::Copy, place.len() as V, &[v]));
         place.push(Some(output_base + k));
     }
     // Linear scan over the values: a register is free again after its last reader.
     let mut last = vec![usize::MAX; place.len()];
     for (i, ins) in code.iter().enumerate() {
-        for v in ins.uses() {
+        for &v in ins.sources() {
             last[v as usize] = i;
         }
     }
     let mut free: Vec<usize> = Vec::new();
     let mut registers = value_base;
+    let work = |place: &[Option<usize>], v: usize| place[v].filter(|&r| r >= value_base);
     for (i, ins) in code.iter().enumerate() {
-        let mut reads = ins.uses();
+        let mut reads = ins.sources().to_vec();
         reads.sort_unstable();
         reads.dedup();
         for v in reads {
-            let v = v as usize;
-            if last[v] == i {
-                if let Some(r) = place[v].filter(|&r| r >= value_base) {
-                    free.push(r);
-                }
+            if last[v as usize] == i {
+                free.extend(work(&place, v as usize));
             }
         }
-        let defs = ins.defs();
-        for d in defs.into_iter().flatten() {
+        for d in ins.dests() {
             let d = d as usize;
             if place[d].is_none() {
                 let r = free.pop().unwrap_or_else(|| {
@@ -535,42 +428,48 @@ pub(super) fn compile(
             }
         }
         // a value nothing reads (one half of a `sincos`) is dead at once
-        for d in defs.into_iter().flatten() {
-            let d = d as usize;
-            if last[d] == usize::MAX {
-                if let Some(r) = place[d].filter(|&r| r >= value_base) {
-                    free.push(r);
-                }
+        for d in ins.dests() {
+            if last[d as usize] == usize::MAX {
+                free.extend(work(&place, d as usize));
             }
         }
     }
     if u32::try_from(registers).is_err() {
         return Err(TapeError::TooLarge { registers });
     }
-    let mut unplaced = false;
+    // every register read or written is placed below `registers`: what makes `run` sound
+    let mut valid = true;
+    let mut physical = |v: u32| match place[v as usize] {
+        Some(r) if r < registers => r as u32,
+        _ => {
+            valid = false;
+            0
+        }
+    };
     let code: Vec<Ins> = code
         .iter()
-        .filter_map(|ins| {
-            ins.map(&mut |v| match place[v as usize] {
-                Some(r) => r as u32,
-                None => {
-                    unplaced = true;
-                    0
-                }
-            })
+        .map(|ins| {
+            let mut out = *ins;
+            for k in 0..ins.kind.arity() {
+                out.s[k] = physical(ins.s[k]);
+            }
+            out.d = physical(ins.d);
+            out.d2 = if ins.kind == Kind::SinCos {
+                physical(ins.d2)
+            } else {
+                out.d
+            };
+            out
         })
         .collect();
-    // every register read or written is placed below `registers`: what makes `run` sound
-    let valid = !unplaced
-        && code
-            .iter()
-            .all(|ins| ins.registers().iter().all(|&r| (r as usize) < registers));
     if !valid {
         return Err(TapeError::Internal(
             "a register of the tape is outside its register file",
         ));
     }
+    let code = super::lower::lower(&code, options.accumulator);
     Ok(Tape {
+        threaded: super::run::thread(&code),
         code,
         constants,
         input_len,

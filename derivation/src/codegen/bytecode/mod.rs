@@ -7,15 +7,35 @@
 //! `a + b + c` as `(a + b) + c` and never contracts `a * b + c` into a fused multiply-add;
 //! the tape's `a * b + c` instruction rounds twice, too), with the same functions (`libm`'s
 //! `sincos`, `sin` and `cos`; std's `sqrt`, `powf`, `exp`, `ln`). Its results are therefore
-//! bit-identical to the compiled code's.
+//! bit-identical to the compiled code's (`tests/tests/runtime_tapes.rs` checks every
+//! generated function of every catalog model).
 //!
-//! Layout of the register file: the inputs (copied in once, `[0, input_len)`), the constants
-//! (copied from the tape), the outputs (copied out once), then the values, each register
-//! reused once its value is dead. Instructions are three-address (four for the
-//! superinstructions); every register index is checked when the tape is compiled, so the
-//! inner loop has no bounds checks.
+//! How it is built, one file each:
+//! - `compile`: the schedule's operations recorded as single-assignment instructions
+//!   (`ins`), products read once fused into the sum or product that reads them
+//!   (superinstructions such as `a * b + c * d`, which still round after every operation),
+//!   then placed in a register file: the inputs (copied in once, `[0, input_len)`), the
+//!   constants (copied from the tape), the outputs (copied out once), then the values, each
+//!   register reused once its value is dead. Every register index is checked here, so the
+//!   interpreters have no bounds checks.
+//! - `lower`: an operand that is the previous instruction's result is read from an
+//!   accumulator held in a machine register (chains do not wait on memory).
+//! - `ops`: the one list of executed operations, from which `run` generates the two
+//!   interpreters: a loop generic over one value or `L` lanes per register ([`Tape::run_lanes`]),
+//!   and for single runs ([`Tape::run`]) a threaded form in which each instruction carries
+//!   its handler and each handler jumps to the next one's.
+//!
+//! The choices were measured on HeadNeck4's M + rest (163 operations), each against the one
+//! before, in the same process: the superinstructions took it from 163 instructions to 84,
+//! the accumulator took about 25% off the time per call, the threaded form another 16%.
+//! Machine instructions per call under callgrind: 2453 with the first superinstructions (113
+//! instructions), 1794 with all of them and the accumulator (84), 1324 threaded; the
+//! compiled function, 624.
 
 mod compile;
+mod ins;
+mod lower;
+mod ops;
 mod run;
 
 use std::fmt;
@@ -24,132 +44,6 @@ use crate::codegen::Program;
 use crate::expr::{Pool, SymbolId};
 
 pub use compile::Options;
-
-/// One instruction; registers are indices into the register file.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub(crate) enum Ins {
-    Add {
-        d: u32,
-        a: u32,
-        b: u32,
-    },
-    Sub {
-        d: u32,
-        a: u32,
-        b: u32,
-    },
-    Mul {
-        d: u32,
-        a: u32,
-        b: u32,
-    },
-    Div {
-        d: u32,
-        a: u32,
-        b: u32,
-    },
-    /// `d = a * b + c`, rounded twice.
-    MulAdd {
-        d: u32,
-        a: u32,
-        b: u32,
-        c: u32,
-    },
-    /// `d = c + a * b`, rounded twice.
-    AddMul {
-        d: u32,
-        c: u32,
-        a: u32,
-        b: u32,
-    },
-    /// `d = a * b - c`, rounded twice.
-    MulSub {
-        d: u32,
-        a: u32,
-        b: u32,
-        c: u32,
-    },
-    /// `d = c - a * b`, rounded twice.
-    SubMul {
-        d: u32,
-        c: u32,
-        a: u32,
-        b: u32,
-    },
-    /// `d = (a * b) * c`.
-    Mul3 {
-        d: u32,
-        a: u32,
-        b: u32,
-        c: u32,
-    },
-    Neg {
-        d: u32,
-        a: u32,
-    },
-    Copy {
-        d: u32,
-        a: u32,
-    },
-    Sqrt {
-        d: u32,
-        a: u32,
-    },
-    Exp {
-        d: u32,
-        a: u32,
-    },
-    Ln {
-        d: u32,
-        a: u32,
-    },
-    Sin {
-        d: u32,
-        a: u32,
-    },
-    Cos {
-        d: u32,
-        a: u32,
-    },
-    /// `d = a.powf(e)`, `e` a constant's register.
-    Powf {
-        d: u32,
-        a: u32,
-        e: u32,
-    },
-    /// `(s, c) = sincos(a)`.
-    SinCos {
-        s: u32,
-        c: u32,
-        a: u32,
-    },
-}
-
-impl Ins {
-    /// Every register the instruction reads or writes.
-    fn registers(&self) -> Vec<u32> {
-        match *self {
-            Ins::Add { d, a, b }
-            | Ins::Sub { d, a, b }
-            | Ins::Mul { d, a, b }
-            | Ins::Div { d, a, b } => vec![d, a, b],
-            Ins::MulAdd { d, a, b, c }
-            | Ins::AddMul { d, c, a, b }
-            | Ins::MulSub { d, a, b, c }
-            | Ins::SubMul { d, c, a, b }
-            | Ins::Mul3 { d, a, b, c } => vec![d, a, b, c],
-            Ins::Neg { d, a }
-            | Ins::Copy { d, a }
-            | Ins::Sqrt { d, a }
-            | Ins::Exp { d, a }
-            | Ins::Ln { d, a }
-            | Ins::Sin { d, a }
-            | Ins::Cos { d, a } => vec![d, a],
-            Ins::Powf { d, a, e } => vec![d, a, e],
-            Ins::SinCos { s, c, a } => vec![s, c, a],
-        }
-    }
-}
 
 /// Why a tape could not be compiled or run.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -222,7 +116,8 @@ impl std::error::Error for TapeError {}
 /// computing bit-identical results (module documentation).
 #[derive(Debug, Clone)]
 pub struct Tape {
-    code: Vec<Ins>,
+    code: Vec<ops::Op>,
+    threaded: Vec<run::Threaded>,
     constants: Vec<f64>,
     input_len: usize,
     constant_base: usize,
@@ -265,9 +160,15 @@ impl Tape {
         self.output_len
     }
 
-    /// The number of instructions.
+    /// The number of instructions (a superinstruction counts one).
     pub fn instructions(&self) -> usize {
-        self.code.len()
+        // the final `Halt` is not an operation
+        self.code.len() - 1
+    }
+
+    /// The instructions, one per line, for inspection (the format is not stable).
+    pub fn listing(&self) -> String {
+        self.code.iter().map(|i| format!("{i:?}\n")).collect()
     }
 
     /// The size of the register file (inputs, constants, outputs and values).
@@ -309,9 +210,9 @@ impl Tape {
         let regs = &mut scratch[..self.registers];
         regs[..self.input_len].copy_from_slice(&inputs[..self.input_len]);
         regs[self.constant_base..self.output_base].copy_from_slice(&self.constants);
-        // SAFETY: `compile` checked every register of `code` against `registers`, and
-        // `regs` holds exactly `registers` values.
-        unsafe { run::exec(&self.code, regs.as_mut_ptr()) };
+        // SAFETY: `threaded` is `run::thread` of `code`, every register of which `compile`
+        // checked against `registers`, and `regs` holds exactly `registers` values.
+        unsafe { run::exec_threaded(&self.threaded, regs.as_mut_ptr()) };
         outputs.copy_from_slice(&regs[self.output_base..self.output_base + self.output_len]);
         Ok(())
     }
@@ -338,7 +239,8 @@ impl Tape {
         {
             *r = [c; L];
         }
-        // SAFETY: as in `run`.
+        // SAFETY: `code` ends with the `Halt` `lower` appends, `compile` checked every
+        // register of it against `registers`, and `regs` holds exactly `registers` lanes.
         unsafe { run::exec(&self.code, regs.as_mut_ptr()) };
         outputs.copy_from_slice(&regs[self.output_base..self.output_base + self.output_len]);
         Ok(())
