@@ -253,3 +253,23 @@ fn a_span_over_several_lines_is_drawn_as_rustc_draws_it() {
   | |_____________________^"
     );
 }
+
+/// The example of `docs/GRAMMAR.md`, "Model files".
+#[test]
+fn the_documented_example_renders_as_documented() {
+    let text = "/// A pendulum.
+pub Pendulum {
+    parameters { m, t }
+    coordinates { theta }
+    kinetic = m / 2 * dt(theta)^2;
+}
+";
+    assert_eq!(
+        error("pendulum.model", text, None).to_string(),
+        "error: `t` is reserved for time
+ --> pendulum.model:3:21
+  |
+3 |     parameters { m, t }
+  |                     ^"
+    );
+}
