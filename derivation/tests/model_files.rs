@@ -273,3 +273,38 @@ pub Pendulum {
   |                     ^"
     );
 }
+
+/// Input that would exhaust the stack of the recursive parser is refused first.
+#[test]
+fn nesting_beyond_the_bound_is_a_diagnostic() {
+    let model = |e: &str| {
+        format!(
+            "pub Deep {{ coordinates {{ u }} parameters {{ m }} kinetic = m * dt(u)^2 + {e}; }}"
+        )
+    };
+    let nested = |n: usize| format!("{}u{}", "(".repeat(n), ")".repeat(n));
+    // up to the bound, in a test thread's stack and without optimization
+    for e in [
+        nested(63),
+        format!("{}u", "- ".repeat(64)),
+        format!("u{}", "^1".repeat(64)),
+        format!("{}u{}", "sin(".repeat(62), ")".repeat(62)),
+    ] {
+        if let Err(d) = file::load("deep.model", &model(&e), None) {
+            panic!("{d}");
+        }
+    }
+    for e in [
+        nested(100_000),
+        format!("{}u", "- ".repeat(100_000)),
+        format!("u{}", "^1".repeat(100_000)),
+        format!("{}u{}", "sin(".repeat(100_000), ")".repeat(100_000)),
+    ] {
+        let d = error("deep.model", &model(&e), None);
+        assert!(
+            d.items[0].message.contains("more than 64"),
+            "{}",
+            d.items[0].message
+        );
+    }
+}

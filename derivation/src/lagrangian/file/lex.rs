@@ -3,11 +3,17 @@
 
 use std::str::FromStr;
 
-use proc_macro2::{LexError, TokenStream};
+use proc_macro2::{LexError, Span, TokenStream, TokenTree};
 
 /// Above this size a file is refused before lexing: the token spans address the text with
 /// 32-bit offsets, and no model comes near it (the 24-DOF spine's file is 29 KB).
 pub(super) const MAX_FILE_BYTES: usize = 1 << 26;
+
+/// The deepest nesting of delimiters, and the longest chain of `^` and prefix signs, a model
+/// file may hold. The expression parser and the symbolic core recurse on both, so a file
+/// beyond them could exhaust the stack (an abort, not an error); no model comes near (the
+/// catalog's deepest is 6 levels).
+pub(super) const MAX_NESTING: usize = 64;
 
 /// A lexing failure: the message and the byte offset it points at.
 pub(super) struct Failure {
@@ -76,4 +82,59 @@ fn unopened(before: &str) -> bool {
         })
         .sum();
     depth <= 0
+}
+
+/// The first place where `tokens` nest deeper than [`MAX_NESTING`] delimiters, or chain more
+/// than [`MAX_NESTING`] powers and prefix signs (`a ^ b ^ c`, `- - a`), with what is wrong.
+/// Iterative: it must not recurse on what it guards against.
+pub(super) fn too_deep(tokens: &TokenStream) -> Option<(String, Span)> {
+    // one entry per open group: its remaining tokens and the chain length so far in it
+    let mut stack: Vec<(
+        proc_macro2::token_stream::IntoIter,
+        usize,
+        Option<TokenTree>,
+    )> = vec![(tokens.clone().into_iter(), 0, None)];
+    while let Some((iter, chain, previous)) = stack.last_mut() {
+        let Some(tree) = iter.next() else {
+            stack.pop();
+            continue;
+        };
+        let operator_before = match previous {
+            None => true,
+            Some(TokenTree::Punct(p)) => !matches!(p.as_char(), ')' | ']' | '}'),
+            Some(_) => false,
+        };
+        match &tree {
+            TokenTree::Punct(p) => match p.as_char() {
+                '^' => *chain += 1,
+                '-' | '+' if operator_before => *chain += 1,
+                '-' | '+' | '*' | '/' | ',' | ';' | '=' => *chain = 0,
+                _ => {}
+            },
+            TokenTree::Group(_) | TokenTree::Ident(_) | TokenTree::Literal(_) => {}
+        }
+        if *chain > MAX_NESTING {
+            return Some((
+                format!(
+                    "more than {MAX_NESTING} powers and signs in a chain: split the expression \
+                     with `let`"
+                ),
+                tree.span(),
+            ));
+        }
+        *previous = Some(tree.clone());
+        if let TokenTree::Group(g) = tree {
+            if stack.len() > MAX_NESTING {
+                return Some((
+                    format!(
+                        "delimiters nested more than {MAX_NESTING} deep: split the expression \
+                         with `let`"
+                    ),
+                    g.span_open(),
+                ));
+            }
+            stack.push((g.stream().into_iter(), 0, None));
+        }
+    }
+    None
 }

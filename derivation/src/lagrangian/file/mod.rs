@@ -214,6 +214,9 @@ fn parse<'a>(
         }
     };
     cx.anchor = tokens.clone().into_iter().next().map(|t| t.span());
+    if let Some((message, span)) = lex::too_deep(&tokens) {
+        return Err(cx.one(message, span));
+    }
     let found = invocations(&tokens);
     let tokens = if found.is_empty() {
         // a bare definition
