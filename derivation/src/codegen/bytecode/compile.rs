@@ -233,9 +233,9 @@ fn record(pool: &mut Pool, schedule: &Schedule, b: &mut Builder, outputs: usize)
         .map(|v| match v {
             Some(v) => v,
             // every output is one step of the schedule
-            None => b.fail(TapeError::UnboundTemporary {
-                symbol: "an output".into(),
-            }),
+            None => b.fail(TapeError::Internal(
+                "an output of the program has no statement in its schedule",
+            )),
         })
         .collect()
 }
