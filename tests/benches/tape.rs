@@ -8,7 +8,7 @@ use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use derivation::codegen::bytecode::Tape;
 use derivation::lagrangian::{file, runtime};
 use model::models::{HeadNeck4, HeadNeck4Parameters, HeadNeck4Required};
-use model::{Base, Model, ParameterSet};
+use model::{Base, ParameterSet};
 use nalgebra::{SMatrix, SVector};
 use std::hint::black_box;
 
