@@ -168,8 +168,11 @@ macro_rules! interpreter {
             // exit.
             loop {
                 // SAFETY: `next` points into `code`, at or before its final `Halt` (the
-                // contract), and advances one instruction per iteration until that is read.
+                // contract): it starts at the first instruction and advances one per
+                // iteration, and the iteration that reads the `Halt` returns.
                 let op = unsafe { *next };
+                // SAFETY: `op` is not the final `Halt` unless this iteration returns, so the
+                // next instruction is in `code` (one past its end at most, not read).
                 next = unsafe { next.add(1) };
                 let (d, v) = match op {
                     $(Op::$name { d, $($field),* } => (d, $value),)*
@@ -223,10 +226,12 @@ macro_rules! threaded {
 
             $(
                 $(#[$doc])*
+                ///
+                /// # Safety
+                /// `t` must point at an instruction of a block built by [`super::thread`], all
+                /// of whose registers are in the register file at `r`.
                 pub(super) unsafe fn $name(t: *const Threaded, r: *mut f64, $acc: f64) -> f64 {
-                    // SAFETY: `t` points at an instruction of a block (the handler's contract),
-                    // which is followed by another instruction, at the latest the block's
-                    // `end`.
+                    // SAFETY: `t` points at an instruction of a block (the contract).
                     let this = unsafe { *t };
                     let d = this.d;
                     $(let $field = this.$field;)*
@@ -240,24 +245,38 @@ macro_rules! threaded {
                     let v: f64 = $value;
                     // SAFETY: as for `get!`.
                     unsafe { *r.add(d as usize) = v };
+                    // SAFETY: an operation is followed by another instruction of its block,
+                    // at the latest the block's `end`.
                     let next = unsafe { t.add(1) };
-                    // SAFETY: `next` is the next instruction of the block (above).
+                    // SAFETY: `next` is an instruction of the same block, whose handler's
+                    // contract this one's implies.
                     unsafe { ((*next).f)(next, r, v) }
                 }
             )*
 
             /// `(r[b], r[d]) = sincos(r[a])`, leaving the cosine.
+            ///
+            /// # Safety
+            /// As for the other handlers.
             pub(super) unsafe fn sin_cos(t: *const Threaded, r: *mut f64, $acc: f64) -> f64 {
-                // SAFETY: as in the other handlers.
+                // SAFETY: `t` points at an instruction of a block (the contract).
                 let Threaded { d, a, b, .. } = unsafe { *t };
+                // SAFETY: `a`, `b` and `d` are registers of the block, in the file at `r`.
                 let (s, c) = unsafe { *r.add(a as usize) }.sincos();
+                // SAFETY: as above.
                 unsafe { *r.add(b as usize) = s };
+                // SAFETY: as above.
                 unsafe { *r.add(d as usize) = c };
+                // SAFETY: an operation is followed by another instruction of its block.
                 let next = unsafe { t.add(1) };
+                // SAFETY: `next` is an instruction of the same block.
                 unsafe { ((*next).f)(next, r, c) }
             }
 
             /// The end of a block: returns the last result to [`super::exec_threaded`].
+            ///
+            /// # Safety
+            /// None needed (it reads nothing); `unsafe` for the handlers' common type.
             pub(super) unsafe fn end(_t: *const Threaded, _r: *mut f64, $acc: f64) -> f64 {
                 $acc
             }
