@@ -31,7 +31,9 @@ fn bench(c: &mut Criterion) {
     let loaded =
         LoadedModel::from_text(entry.source_path, entry.source, Some(entry.name)).expect("loads");
     let compiled = catalog::dynamic("HeadNeck4").expect("in the catalog");
-    let p = compiled.default_parameters().expect("every parameter has a default");
+    let p = compiled
+        .default_parameters()
+        .expect("every parameter has a default");
     let q0 = compiled.description().operating_point.to_vec();
     let fixed_p = HeadNeck4Parameters::from_values(&p).expect("sizes");
     let fixed_q0 = SVector::<f64, 4>::from_column_slice(&q0);

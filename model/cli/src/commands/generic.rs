@@ -82,10 +82,11 @@ pub fn header(setup: &Setup, label: &str, params: &ModelParameters) -> String {
     let given = if params.given.is_empty() {
         "its declared parameters".to_string()
     } else {
+        let mut given = params.given.clone();
+        given.sort_unstable();
         format!(
             "its declared parameters with {} from the parameter file",
-            params
-                .given
+            given
                 .iter()
                 .map(|&k| &*m.description().parameters[k].declared.name)
                 .collect::<Vec<_>>()
