@@ -7,6 +7,7 @@
 use derivation::codegen::bytecode::{Options, Tape, TapeError};
 use derivation::codegen::schedule::Order;
 use derivation::codegen::Program;
+use derivation::equality::SplitMix;
 use derivation::lagrangian::derive::Built;
 use derivation::lagrangian::runtime::{self, InputLayout};
 use derivation::lagrangian::source;
@@ -16,20 +17,6 @@ const HEAD_NECK4: &str = include_str!("../../model/src/models/head_neck4.rs");
 const HEAD_NECK6: &str = include_str!("../../model/src/models/head_neck6.rs");
 const THETA_H1: &str = include_str!("../../model/src/models/theta_h1.rs");
 const CHAINS: &str = include_str!("../../model/src/models/chains.rs");
-
-/// SplitMix64, uniform in `[lo, hi)`.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// A random input slice: parameters in [0.5, 1.5) (positive, as their bounds ask), angles
 /// and the rest in [-1, 1).

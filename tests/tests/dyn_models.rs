@@ -6,28 +6,16 @@
 //! the fingerprint the macro compiled in), and the same values of every function at 100
 //! random parameter sets and states, to 1e-13 relative (in fact bit for bit).
 
+use derivation::equality::SplitMix;
 use derivation::lagrangian::runtime;
 use model::dynamic::{DynBase, DynModel};
 use model::loaded::LoadedModel;
 use model::models::catalog::{dynamic, CATALOG};
 use nalgebra::{DMatrix, DVector};
 
-/// SplitMix64, uniform in `[lo, hi)`.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-
-    fn vector(&mut self, n: usize, lo: f64, hi: f64) -> Vec<f64> {
-        (0..n).map(|_| self.uniform(lo, hi)).collect()
-    }
+/// `n` uniform values in `[lo, hi)`.
+fn vector(rng: &mut SplitMix, n: usize, lo: f64, hi: f64) -> Vec<f64> {
+    (0..n).map(|_| rng.uniform(lo, hi)).collect()
 }
 
 /// The largest relative difference of two lists of numbers, `|a - b| / max(|a|, |b|, 1e-300)`
@@ -101,15 +89,15 @@ fn the_run_time_and_the_compiled_path_are_the_same_model() {
         };
         for _ in 0..100 {
             // Parameters in [0.5, 1.5): positive, so within every declared bound.
-            let p = rng.vector(compiled.parameter_count(), 0.5, 1.5);
-            let q = rng.vector(n, -1.0, 1.0);
-            let qd = rng.vector(n, -1.0, 1.0);
-            let qdd = rng.vector(n, -1.0, 1.0);
+            let p = vector(&mut rng, compiled.parameter_count(), 0.5, 1.5);
+            let q = vector(&mut rng, n, -1.0, 1.0);
+            let qd = vector(&mut rng, n, -1.0, 1.0);
+            let qdd = vector(&mut rng, n, -1.0, 1.0);
             let base = DynBase {
                 time: rng.uniform(0.0, 2.0),
-                position: rng.vector(c, -0.1, 0.1),
-                velocity: rng.vector(c, -1.0, 1.0),
-                acceleration: rng.vector(c, -5.0, 5.0),
+                position: vector(&mut rng, c, -0.1, 0.1),
+                velocity: vector(&mut rng, c, -1.0, 1.0),
+                acceleration: vector(&mut rng, c, -5.0, 5.0),
             };
             let mut a = |what: &str, x: Vec<f64>, y: Vec<f64>| agreement.check(what, &x, &y);
             a(
@@ -230,11 +218,15 @@ fn batches_are_single_calls() {
         .map(|_| {
             let base = DynBase {
                 time: 0.0,
-                position: rng.vector(3, -0.1, 0.1),
-                velocity: rng.vector(3, -1.0, 1.0),
-                acceleration: rng.vector(3, -5.0, 5.0),
+                position: vector(&mut rng, 3, -0.1, 0.1),
+                velocity: vector(&mut rng, 3, -1.0, 1.0),
+                acceleration: vector(&mut rng, 3, -5.0, 5.0),
             };
-            (rng.vector(4, -1.0, 1.0), rng.vector(4, -1.0, 1.0), base)
+            (
+                vector(&mut rng, 4, -1.0, 1.0),
+                vector(&mut rng, 4, -1.0, 1.0),
+                base,
+            )
         })
         .collect();
     let q: Vec<&[f64]> = states.iter().map(|s| s.0.as_slice()).collect();

@@ -6,25 +6,12 @@
 //! parameter sets and states. Every entry is bit-identical: the tape runs the emission plan of
 //! the generated code, operation for operation.
 
+use derivation::equality::SplitMix;
 use derivation::lagrangian::file;
 use derivation::lagrangian::runtime::{self, InputLayout, Tapes};
 use model::runtime::LinearSensitivity;
 use model::{Base, Linearization, Model, OutputLinearization, ParameterSet};
 use nalgebra::SVector;
-
-/// SplitMix64, uniform in `[lo, hi)`.
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 /// One random point in both forms: the flat tape input and the compiled functions' arguments.
 struct Point<M: Model<N, C, K>, const N: usize, const C: usize, const K: usize> {

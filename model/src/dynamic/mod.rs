@@ -11,4 +11,4 @@ mod model;
 pub use base::DynBase;
 pub use generated::{Generated, GeneratedWithoutSensitivities};
 pub use linearization::{DynLinearization, DynOutputLinearization, DynOutputs};
-pub use model::{check_len, DynModel, Equations};
+pub use model::{check_batch, check_len, DynModel, Equations};

@@ -119,14 +119,7 @@ pub trait DynModel: Send + Sync {
         qd: &[&[f64]],
         base: &[DynBase],
     ) -> Result<Vec<(DMatrix<f64>, DVector<f64>)>, ModelError> {
-        if q.len() != qd.len() || q.len() != base.len() {
-            return Err(ModelError::Invalid(format!(
-                "a batch of {} q, {} qd and {} base states",
-                q.len(),
-                qd.len(),
-                base.len()
-            )));
-        }
+        check_batch(q.len(), qd.len(), base.len())?;
         (0..q.len())
             .map(|l| self.mass_matrix_and_rest(p, q[l], qd[l], &base[l]))
             .collect()
@@ -216,6 +209,17 @@ pub trait DynModel: Send + Sync {
             .iter()
             .map(|d| &*d.name)
             .collect()
+    }
+}
+
+/// `Ok` if a batch has as many `q`, `qd` and base states, else [`ModelError::Invalid`].
+pub fn check_batch(q: usize, qd: usize, base: usize) -> Result<(), ModelError> {
+    if q == qd && q == base {
+        Ok(())
+    } else {
+        Err(ModelError::Invalid(format!(
+            "a batch of {q} q, {qd} qd and {base} base states"
+        )))
     }
 }
 

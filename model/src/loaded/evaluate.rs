@@ -10,7 +10,8 @@ use nalgebra::{DMatrix, DVector};
 
 use super::LoadedModel;
 use crate::dynamic::{
-    check_len, DynBase, DynLinearization, DynModel, DynOutputLinearization, DynOutputs, Equations,
+    check_batch, check_len, DynBase, DynLinearization, DynModel, DynOutputLinearization,
+    DynOutputs, Equations,
 };
 use crate::{Description, Energy, ModelError};
 
@@ -402,14 +403,7 @@ impl DynModel for LoadedModel {
         qd: &[&[f64]],
         base: &[DynBase],
     ) -> Result<Vec<(DMatrix<f64>, DVector<f64>)>, ModelError> {
-        if q.len() != qd.len() || q.len() != base.len() {
-            return Err(ModelError::Invalid(format!(
-                "a batch of {} q, {} qd and {} base states",
-                q.len(),
-                qd.len(),
-                base.len()
-            )));
-        }
+        check_batch(q.len(), qd.len(), base.len())?;
         let n = self.dof();
         let upper = n * (n + 1) / 2;
         let tape = &self.tapes.mass_and_rest;

@@ -8,26 +8,13 @@
 use callgrind_harness::{PendulumOnCart20, PendulumOnCart20Parameters};
 use criterion::{criterion_group, criterion_main, Criterion, Throughput};
 use derivation::codegen::bytecode::Tape;
+use derivation::equality::SplitMix;
 use derivation::lagrangian::{file, runtime};
 use model::{Base, ParameterSet};
 use nalgebra::{SMatrix, SVector};
 use std::hint::black_box;
 
 const N: usize = 21;
-
-/// SplitMix64, uniform in `[lo, hi)` (as in `rhs.rs`).
-struct SplitMix(u64);
-
-impl SplitMix {
-    fn uniform(&mut self, lo: f64, hi: f64) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        lo + (hi - lo) * (z >> 11) as f64 / (1u64 << 53) as f64
-    }
-}
 
 type Point = (
     PendulumOnCart20Parameters,

@@ -14,31 +14,7 @@ use crate::case::{Assumptions, CaseProperties};
 use crate::data::HelmetCase;
 use crate::helmet_study::StudyError;
 
-/// The largest value of a series and where it is.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Peak {
-    /// Its index in the frequency grid.
-    pub index: usize,
-    /// Its frequency, Hz.
-    pub frequency_hz: f64,
-    /// The value there.
-    pub value: f64,
-}
-
-/// The first largest of `values` over `frequency_hz` (NaN never wins; a series of zeros peaks
-/// at the first frequency with value 0), or `None` for an empty grid.
-pub fn peak(frequency_hz: &[f64], values: impl IntoIterator<Item = f64>) -> Option<Peak> {
-    let (index, value) =
-        values.into_iter().enumerate().fold(
-            (0, 0.0f64),
-            |best, (k, v)| if v > best.1 { (k, v) } else { best },
-        );
-    frequency_hz.get(index).map(|&frequency_hz| Peak {
-        index,
-        frequency_hz,
-        value,
-    })
-}
+pub use model::study::{peak, Peak};
 
 /// The frequency response of one case and model to base acceleration along one axis.
 #[derive(Debug, Clone, PartialEq)]
