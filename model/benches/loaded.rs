@@ -12,7 +12,7 @@ use model::loaded::LoadedModel;
 use model::models::catalog;
 use model::models::{HeadNeck4, HeadNeck4Parameters};
 use model::study::{modes, OperatingPoint, Setup};
-use model::{Model, ParameterSet};
+use model::ParameterSet;
 use nalgebra::SVector;
 use std::hint::black_box;
 use std::time::Duration;

@@ -15,7 +15,8 @@ use std::hint::black_box;
 const N: usize = 4;
 
 fn thesis_parameters() -> HeadNeck4Parameters {
-    HeadNeck4Required {
+    #[allow(clippy::needless_update)]
+    HeadNeck4Parameters {
         m_n: 1.06,
         m_h: 6.276,
         l_n: 0.051,
@@ -32,8 +33,8 @@ fn thesis_parameters() -> HeadNeck4Parameters {
         beta_phi_n: 20.0,
         beta_phi_h: 2.0,
         g: 9.81,
+        ..HeadNeck4Required {}.into()
     }
-    .into()
 }
 
 /// The M + rest tape of HeadNeck4 from its file, and its input layout.
